@@ -1,0 +1,164 @@
+#pragma once
+// Settings as plain structs with defaults and one field list. A settings struct declares
+//
+//   template <class V> void visit(V& v) {
+//     v("kp_task_per_s", kp_task_per_s, "task-space gain (1/s)", Range{0.0, 1000.0});
+//     v("method", method, "which estimator", Choices{"ewrls", "affrls"});
+//     v("limits", limits, "nested settings");            // a struct with its own visit()
+//   }
+//
+// and the same list loads YAML (unknown keys and out-of-range values are errors naming the file,
+// line and key), prints defaults and goes into a run's metadata.
+#include <initializer_list>
+#include <string>
+#include <string_view>
+#include <type_traits>
+#include <vector>
+
+#include "core/math.hpp"
+#include "core/yaml.hpp"
+
+namespace pcavr::config {
+
+// Closed interval a numeric field must lie in.
+struct Range {
+  double lo;
+  double hi;
+};
+
+// Allowed values of a string field.
+struct Choices {
+  std::initializer_list<std::string_view> values;
+};
+
+template <class T, class = void>
+struct IsSettings : std::false_type {};
+template <class T>
+struct IsSettings<T, std::void_t<decltype(std::declval<T&>().template visit<int>(std::declval<int&>()))>>
+    : std::true_type {};
+
+// Reads a settings struct's fields from a YAML mapping; `finish()` rejects keys no field read.
+class Loader {
+ public:
+  explicit Loader(const YamlNode& node) : node_(node) {
+    if (!node_.is_null() && !node_.is_map()) node_.fail("expected a mapping of settings");
+  }
+
+  template <class T>
+  void operator()(const char* key, T& field, const char* /*doc*/) {
+    if (!present(key)) return;
+    read(node_.at(key), field);
+  }
+
+  template <class T>
+  void operator()(const char* key, T& field, const char* doc, Range range) {
+    (*this)(key, field, doc);
+    if (!present(key)) return;
+    check_range(node_.at(key), static_cast<double>(field), range);
+  }
+
+  void operator()(const char* key, std::string& field, const char* doc, Choices choices) {
+    (*this)(key, field, doc);
+    if (!present(key)) return;
+    check_choice(node_.at(key), field, choices);
+  }
+
+  void finish() const;
+
+ private:
+  bool present(const char* key) {
+    seen_.emplace_back(key);
+    return node_.has(key);
+  }
+  template <class T>
+  static void read(const YamlNode& n, T& field);
+  static void check_range(const YamlNode& n, double value, Range range);
+  static void check_choice(const YamlNode& n, const std::string& value, Choices choices);
+
+  YamlNode node_;
+  std::vector<std::string> seen_;
+};
+
+template <class T>
+void Loader::read(const YamlNode& n, T& field) {
+  if constexpr (std::is_same_v<T, bool>) {
+    field = n.as_bool();
+  } else if constexpr (std::is_integral_v<T>) {
+    field = static_cast<T>(n.as_int());
+  } else if constexpr (std::is_floating_point_v<T>) {
+    field = n.as_double();
+  } else if constexpr (std::is_same_v<T, std::string>) {
+    field = n.as_string();
+  } else if constexpr (std::is_same_v<T, Vec3>) {
+    const auto items = n.items();
+    if (items.size() != 3) n.fail("expected a sequence of 3 numbers [x, y, z]");
+    for (int i = 0; i < 3; ++i) field[i] = items[i].as_double();
+  } else if constexpr (std::is_same_v<T, std::vector<double>>) {
+    field.clear();
+    for (const auto& item : n.items()) field.push_back(item.as_double());
+  } else if constexpr (std::is_same_v<T, std::vector<std::string>>) {
+    field.clear();
+    for (const auto& item : n.items()) field.push_back(item.as_string());
+  } else if constexpr (IsSettings<T>::value) {
+    Loader inner(n);
+    field.visit(inner);
+    inner.finish();
+  } else {
+    static_assert(sizeof(T) == 0, "unsupported settings field type");
+  }
+}
+
+// Loads `settings` from a YAML mapping, keeping defaults for absent keys.
+template <class S>
+void load_into(const YamlNode& node, S& settings) {
+  Loader loader(node);
+  settings.visit(loader);
+  loader.finish();
+}
+
+// Writes a settings struct into a YAML emitter as a mapping (for metadata and printing).
+class Writer {
+ public:
+  explicit Writer(YAML::Emitter& out) : out_(out) {}
+  template <class T>
+  void operator()(const char* key, const T& field, const char* /*doc*/) {
+    out_ << YAML::Key << key << YAML::Value;
+    write(field);
+  }
+  template <class T, class Extra>
+  void operator()(const char* key, const T& field, const char* doc, const Extra&) {
+    (*this)(key, field, doc);
+  }
+
+ private:
+  template <class T>
+  void write(const T& field) {
+    if constexpr (std::is_same_v<T, Vec3>) {
+      out_ << YAML::Flow << YAML::BeginSeq << field.x() << field.y() << field.z() << YAML::EndSeq;
+    } else if constexpr (std::is_same_v<T, std::vector<double>> || std::is_same_v<T, std::vector<std::string>>) {
+      out_ << YAML::Flow << YAML::BeginSeq;
+      for (const auto& x : field) out_ << x;
+      out_ << YAML::EndSeq;
+    } else if constexpr (IsSettings<T>::value) {
+      out_ << YAML::BeginMap;
+      const_cast<T&>(field).visit(*this);
+      out_ << YAML::EndMap;
+    } else {
+      out_ << field;
+    }
+  }
+  YAML::Emitter& out_;
+};
+
+template <class S>
+std::string to_yaml(const S& settings) {
+  YAML::Emitter out;
+  out.SetDoublePrecision(12);
+  out << YAML::BeginMap;
+  Writer w(out);
+  const_cast<S&>(settings).visit(w);
+  out << YAML::EndMap;
+  return out.c_str();
+}
+
+}  // namespace pcavr::config

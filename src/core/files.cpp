@@ -1,0 +1,62 @@
+#include "core/files.hpp"
+
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+#include "core/error.hpp"
+
+namespace pcavr {
+
+void write_file_atomic(const std::filesystem::path& path, const std::string& content) {
+  std::filesystem::path tmp = path;
+  tmp += ".partial";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw RuntimeError(path.string() + ": cannot open for writing");
+    out.write(content.data(), static_cast<std::streamsize>(content.size()));
+    out.flush();
+    if (!out) {
+      std::error_code ec;
+      std::filesystem::remove(tmp, ec);
+      throw RuntimeError(path.string() + ": write failed");
+    }
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) {
+    std::filesystem::remove(tmp, ec);
+    throw RuntimeError(path.string() + ": cannot move into place: " + ec.message());
+  }
+}
+
+std::string read_text_file(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path.string() + ": file not found or unreadable");
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+void make_output_dir(const std::filesystem::path& dir) {
+  std::error_code ec;
+  if (std::filesystem::exists(dir, ec) && !std::filesystem::is_directory(dir, ec))
+    throw InputError(dir.string() + ": exists and is not a directory");
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw InputError(dir.string() + ": cannot create output directory: " + ec.message());
+}
+
+std::filesystem::path source_root() {
+  if (const char* env = std::getenv("PCAVR_ROOT"); env && *env) return env;
+  return PCAVR_SOURCE_ROOT;
+}
+
+std::filesystem::path resolve_data_path(const std::filesystem::path& p) {
+  std::error_code ec;
+  if (p.is_absolute() || std::filesystem::exists(p, ec)) return p;
+  auto candidate = source_root() / p;
+  if (std::filesystem::exists(candidate, ec)) return candidate;
+  return p;
+}
+
+}  // namespace pcavr

@@ -1,0 +1,25 @@
+#pragma once
+// Output files are written whole or not at all: content goes to a temporary file beside the
+// target and is renamed into place, so an interrupted run never leaves a half-written file.
+#include <filesystem>
+#include <string>
+
+namespace pcavr {
+
+// Writes `content` to `path` atomically; throws RuntimeError naming the path on failure.
+void write_file_atomic(const std::filesystem::path& path, const std::string& content);
+
+// Reads a whole text file; throws InputError naming the path if it cannot be read.
+std::string read_text_file(const std::filesystem::path& path);
+
+// Creates an output directory (and parents); throws InputError if it exists as a file.
+void make_output_dir(const std::filesystem::path& dir);
+
+// Root of the shipped models/, scenes/ and config/ (compiled in; PCAVR_ROOT overrides).
+std::filesystem::path source_root();
+
+// Resolves a user path: as given if it exists, else relative to source_root() if that exists,
+// else as given (so the caller's error names the user's path).
+std::filesystem::path resolve_data_path(const std::filesystem::path& p);
+
+}  // namespace pcavr

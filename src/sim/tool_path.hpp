@@ -1,0 +1,22 @@
+#pragma once
+// A scripted tool path: waypoints (t, p) in the base frame, linearly interpolated, held at the
+// last waypoint after its time.
+#include <string>
+#include <vector>
+
+#include "core/math.hpp"
+
+namespace pcavr::sim {
+
+struct ToolPath {
+  std::vector<double> t_s;
+  std::vector<Vec3> p_base_m;
+
+  Vec3 at(double t_s) const;
+  double end_s() const { return t_s.empty() ? 0.0 : t_s.back(); }
+};
+
+// Reads `t, x, y, z` rows (header optional); times must increase strictly. Errors name the line.
+ToolPath load_tool_path_csv(const std::string& path);
+
+}  // namespace pcavr::sim
