@@ -14,6 +14,18 @@ function(pcavr_add_test name)
                        DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
+# pcavr_add_module_tests(MODULE [DEPS ...]): one test executable per test_*.cpp in the calling
+# folder, named <module>_<file>, linked with pcavr::<module> and DEPS.
+function(pcavr_add_module_tests module)
+  cmake_parse_arguments(ARG "" "" "DEPS" ${ARGN})
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+  foreach(src IN LISTS sources)
+    get_filename_component(stem ${src} NAME_WE)
+    string(REGEX REPLACE "^test_" "" stem ${stem})
+    pcavr_add_test(${module}_${stem} SOURCES ${src} DEPS pcavr::${module} ${ARG_DEPS})
+  endforeach()
+endfunction()
+
 file(GLOB pcavr_test_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(dir IN LISTS pcavr_test_dirs)
   if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt)
