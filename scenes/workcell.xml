@@ -23,7 +23,7 @@
 <mujoco model="pcavr_workcell">
   <compiler angle="radian" autolimits="true" texturedir="textures"/>
   <option timestep="0.001" integrator="Euler"/>
-  <size njmax="3000" nconmax="600"/>
+  <size njmax="600" nconmax="150"/>
   <visual>
     <global offwidth="640" offheight="480"/>
     <map znear="0.01" zfar="20"/>

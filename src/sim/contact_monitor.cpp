@@ -93,4 +93,22 @@ double arm_contact_normal_force_N(const World& world, int env_body) {
   return sum;
 }
 
+Vec3 arm_contact_force_base_N(const World& world, int env_body) {
+  const mjModel* m = world.model();
+  const mjData* d = world.data();
+  Vec3 sum = Vec3::Zero();
+  for (int i = 0; i < d->ncon; ++i) {
+    const mjContact& c = d->contact[i];
+    int arm_body = -1;
+    if (env_body_of(m, world.arm(), c, &arm_body) != env_body) continue;
+    mjtNum f[6];
+    mj_contactForce(m, d, i, f);
+    // Contact frame rows: normal (from geom1 to geom2), then the tangents; the force acts on geom2.
+    const Eigen::Map<const Eigen::Matrix<mjtNum, 3, 3, Eigen::RowMajor>> frame(c.frame);
+    const Vec3 on_geom2 = frame.transpose() * Vec3(f[0], f[1], f[2]);
+    sum += (m->geom_bodyid[c.geom2] == arm_body) ? on_geom2 : Vec3(-on_geom2);
+  }
+  return sum;
+}
+
 }  // namespace pcavr::sim

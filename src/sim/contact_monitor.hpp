@@ -52,4 +52,7 @@ class ContactMonitor {
 // Summed normal force (N) of all contacts between the arm and `env_body` in the current data.
 double arm_contact_normal_force_N(const World& world, int env_body);
 
+// Total contact force (normal and friction) that `env_body` exerts on the arm, base frame (N).
+Vec3 arm_contact_force_base_N(const World& world, int env_body);
+
 }  // namespace pcavr::sim

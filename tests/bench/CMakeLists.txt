@@ -1,0 +1,17 @@
+# Google Benchmark programs: one executable per bench_*.cpp, linked with every pcavr module.
+# Built by the test command, never run by ctest; run them by hand (see README, "Performance").
+find_package(benchmark REQUIRED)
+set(pcavr_bench_modules)
+foreach(m core sim sensor cloud haptics estimation contact operator teleop)
+  if(EXISTS ${PROJECT_SOURCE_DIR}/src/${m}/CMakeLists.txt)
+    list(APPEND pcavr_bench_modules pcavr::${m})
+  endif()
+endforeach()
+file(GLOB pcavr_bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
+foreach(src IN LISTS pcavr_bench_sources)
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE ${pcavr_bench_modules} benchmark::benchmark)
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  pcavr_warnings(${name})
+endforeach()

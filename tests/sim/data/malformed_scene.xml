@@ -1,0 +1,4 @@
+<mujoco>
+  <worldbody>
+    <geom type="box" size="0.1 0.1"
+</mujoco>
