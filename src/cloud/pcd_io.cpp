@@ -3,6 +3,7 @@
 #include <pcl/PCLPointCloud2.h>
 #include <pcl/conversions.h>
 #include <pcl/io/pcd_io.h>
+#include <pcl/console/print.h>
 #include <pcl/point_types.h>
 
 #include <algorithm>
@@ -12,6 +13,7 @@
 #include <filesystem>
 
 #include "core/error.hpp"
+#include "core/files.hpp"
 
 namespace pcavr::cloud {
 
@@ -46,6 +48,7 @@ bool looks_like_pcd(const std::string& path) {
 
 PointCloud read_pcd(const std::string& path, std::size_t* dropped_nan) {
   if (!std::filesystem::exists(path)) throw InputError(path + ": PCD file not found");
+  pcl::console::setVerbosityLevel(pcl::console::L_ERROR);
   pcl::PCLPointCloud2 blob;
   pcl::PCDReader reader;
   if (!looks_like_pcd(path) || reader.read(path, blob) < 0) throw InputError(path + ": not a readable PCD file");
@@ -54,8 +57,21 @@ PointCloud read_pcd(const std::string& path, std::size_t* dropped_nan) {
   const bool rgb = has_field(blob, "rgb") || has_field(blob, "rgba");
   const bool label = has_field(blob, "label");
 
+  // Convert through the richest point type only when the file has those fields (PCL warns for
+  // every missing field otherwise).
   pcl::PointCloud<pcl::PointXYZRGBL> pts;
-  pcl::fromPCLPointCloud2(blob, pts);
+  if (rgb || label) {
+    pcl::fromPCLPointCloud2(blob, pts);
+  } else {
+    pcl::PointCloud<pcl::PointXYZ> xyz;
+    pcl::fromPCLPointCloud2(blob, xyz);
+    pts.resize(xyz.size());
+    for (std::size_t i = 0; i < xyz.size(); ++i) {
+      pts[i].x = xyz[i].x;
+      pts[i].y = xyz[i].y;
+      pts[i].z = xyz[i].z;
+    }
+  }
   PointCloud out;
   out.p_m.reserve(pts.size());
   std::size_t nan = 0;
@@ -72,7 +88,21 @@ PointCloud read_pcd(const std::string& path, std::size_t* dropped_nan) {
   return out;
 }
 
+namespace {
+
+// PCL indexes element 0 of the points when saving, even for an empty cloud: write that header here.
+std::string empty_pcd() {
+  return "# .PCD v0.7 - Point Cloud Data file format\nVERSION 0.7\nFIELDS x y z\nSIZE 4 4 4\nTYPE F F F\n"
+         "COUNT 1 1 1\nWIDTH 0\nHEIGHT 1\nVIEWPOINT 0 0 0 1 0 0 0\nPOINTS 0\nDATA ascii\n";
+}
+
+}  // namespace
+
 void write_pcd(const std::string& path, const PointCloud& cloud) {
+  if (cloud.empty()) {
+    write_file_atomic(path, empty_pcd());
+    return;
+  }
   const std::string tmp = path + ".partial";
   int rc = 0;
   if (cloud.has_labels() || cloud.has_rgb()) {
@@ -88,14 +118,14 @@ void write_pcd(const std::string& path, const PointCloud& cloud) {
     }
     pts.width = static_cast<std::uint32_t>(pts.size());
     pts.height = 1;
-    rc = pts.empty() ? pcl::io::savePCDFile(tmp, pts, false) : pcl::io::savePCDFileBinary(tmp, pts);
+    rc = pcl::io::savePCDFileBinary(tmp, pts);
   } else {
     pcl::PointCloud<pcl::PointXYZ> pts;
     pts.resize(cloud.size());
     for (std::size_t i = 0; i < cloud.size(); ++i) pts[i] = pcl::PointXYZ(cloud.p_m[i].x(), cloud.p_m[i].y(), cloud.p_m[i].z());
     pts.width = static_cast<std::uint32_t>(pts.size());
     pts.height = 1;
-    rc = pts.empty() ? pcl::io::savePCDFile(tmp, pts, false) : pcl::io::savePCDFileBinary(tmp, pts);
+    rc = pcl::io::savePCDFileBinary(tmp, pts);
   }
   if (rc < 0) {
     std::filesystem::remove(tmp);
