@@ -54,8 +54,9 @@ void step_device(const DeviceSpec& spec, DeviceState& s, const Vec3& f_hand, con
   if (speed > 1e-6) f -= spec.coulomb_friction_N * s.v_device_m_per_s / speed;
   const Vec3 half = 0.5 * spec.workspace_m;
   for (int i = 0; i < 3; ++i) {
-    if (s.p_device_m[i] > half[i]) f[i] -= spec.wall_stiffness_N_per_m * (s.p_device_m[i] - half[i]);
-    if (s.p_device_m[i] < -half[i]) f[i] -= spec.wall_stiffness_N_per_m * (s.p_device_m[i] + half[i]);
+    const double over = s.p_device_m[i] > half[i] ? s.p_device_m[i] - half[i]
+                        : s.p_device_m[i] < -half[i] ? s.p_device_m[i] + half[i] : 0.0;
+    if (over != 0.0) f[i] -= spec.wall_stiffness_N_per_m * over + spec.wall_damping_Ns_per_m * s.v_device_m_per_s[i];
   }
   s.v_device_m_per_s += dt * f / (spec.mass_kg + hand_mass_kg);
   s.p_device_m += dt * s.v_device_m_per_s;

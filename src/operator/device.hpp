@@ -17,13 +17,15 @@ struct DeviceSpec {
   Vec3 workspace_m{0.160, 0.120, 0.070};    // full extents of the usable box
   double peak_force_N = 3.3;                // short-term force limit
   double continuous_force_N = 0.88;         // sustained force limit (RMS over thermal_tau_s)
-  double thermal_tau_s = 2.0;               // time constant of the RMS (motor heating) estimate
+  double thermal_tau_s = 20.0;  // time constant of the RMS (motor heating) estimate: the
+                                // peak force lasts about 1.5 s before the continuous limit
   double position_resolution_m = 0.055e-3;  // encoder resolution at the stylus
   double rate_hz = 1000.0;                  // servo rate
   double mass_kg = 0.045;                   // apparent mass at the stylus tip
   double viscous_friction_Ns_per_m = 0.3;
   double coulomb_friction_N = 0.04;
   double wall_stiffness_N_per_m = 2000.0;   // mechanical end stops at the workspace box
+  double wall_damping_Ns_per_m = 30.0;      // ... and their damping
 
   template <class V>
   void visit(V& v) {
@@ -39,6 +41,7 @@ struct DeviceSpec {
     v("viscous_friction_Ns_per_m", viscous_friction_Ns_per_m, "viscous friction (N s/m)", Range{0.0, 100.0});
     v("coulomb_friction_N", coulomb_friction_N, "dry friction (N)", Range{0.0, 10.0});
     v("wall_stiffness_N_per_m", wall_stiffness_N_per_m, "end-stop stiffness (N/m)", Range{1.0, 1e6});
+    v("wall_damping_Ns_per_m", wall_damping_Ns_per_m, "end-stop damping (N s/m)", Range{0.0, 1e4});
   }
 };
 

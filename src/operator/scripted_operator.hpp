@@ -1,0 +1,41 @@
+#pragma once
+// (a) Scripted operator: waypoints with times, or with a speed from which the times follow, in
+// device coordinates or in world (robot base) coordinates — world waypoints go through the
+// inverse of the master-slave mapping, so they land where the script says on the robot side.
+// (b) Replay operator: a recorded HIP trajectory (rows t, x, y, z in the base frame, as
+// trajectory.csv records it, or in the device frame), replayed rigidly.
+#include <string>
+#include <vector>
+
+#include "operator/mapping.hpp"
+#include "operator/operator.hpp"
+#include "sim/tool_path.hpp"
+
+namespace pcavr::op {
+
+enum class PathFrame { kDevice, kWorld };
+
+class ScriptedOperator : public Operator {
+ public:
+  // `path` in `frame`; world paths are mapped through `mapping` (which must stay indexed as it
+  // was at the start: scripted operators do not clutch).
+  ScriptedOperator(sim::ToolPath path, PathFrame frame, const MasterSlaveMapping& mapping, std::string kind = "scripted");
+  OperatorAction act(const OperatorView& view) override;
+  std::string kind() const override { return kind_; }
+  double end_s() const { return path_.end_s(); }
+
+ private:
+  sim::ToolPath path_;
+  PathFrame frame_;
+  const MasterSlaveMapping& mapping_;
+  std::string kind_;
+};
+
+// Waypoints at a constant speed: times follow from the distances (the first at t = start_s).
+sim::ToolPath timed_by_speed(const std::vector<Vec3>& points, double speed_m_per_s, double start_s = 0.0);
+
+// Loads a replay file (t, x, y, z; header optional; a trajectory.csv from `pcavr run` works:
+// its t and hip_x/hip_y/hip_z columns are used). Throws InputError naming the file and line.
+sim::ToolPath load_replay_csv(const std::string& path);
+
+}  // namespace pcavr::op
