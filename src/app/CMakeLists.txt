@@ -3,7 +3,6 @@
 file(GLOB pcavr_command_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_*.cpp)
 add_executable(pcavr main.cpp args.cpp ${pcavr_command_sources})
 target_include_directories(pcavr PRIVATE ${PROJECT_SOURCE_DIR}/src)
-target_compile_definitions(pcavr PRIVATE PCAVR_VERSION="${PROJECT_VERSION}")
 # Every module library that exists is linked; modules add themselves by existing.
 set(pcavr_app_modules)
 foreach(m core sim sensor cloud haptics estimation operator teleop)

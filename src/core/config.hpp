@@ -96,6 +96,13 @@ void Loader::read(const YamlNode& n, T& field) {
   } else if constexpr (std::is_same_v<T, std::vector<double>>) {
     field.clear();
     for (const auto& item : n.items()) field.push_back(item.as_double());
+  } else if constexpr (std::is_same_v<T, std::vector<Vec3>>) {
+    field.clear();
+    for (const auto& item : n.items()) {
+      Vec3 p;
+      read(item, p);
+      field.push_back(p);
+    }
   } else if constexpr (std::is_same_v<T, std::vector<std::string>>) {
     field.clear();
     for (const auto& item : n.items()) field.push_back(item.as_string());
@@ -135,6 +142,10 @@ class Writer {
   void write(const T& field) {
     if constexpr (std::is_same_v<T, Vec3>) {
       out_ << YAML::Flow << YAML::BeginSeq << field.x() << field.y() << field.z() << YAML::EndSeq;
+    } else if constexpr (std::is_same_v<T, std::vector<Vec3>>) {
+      out_ << YAML::BeginSeq;
+      for (const auto& p : field) write(p);
+      out_ << YAML::EndSeq;
     } else if constexpr (std::is_same_v<T, std::vector<double>> || std::is_same_v<T, std::vector<std::string>>) {
       out_ << YAML::Flow << YAML::BeginSeq;
       for (const auto& x : field) out_ << x;

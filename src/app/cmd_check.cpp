@@ -1,0 +1,85 @@
+// pcavr check: run scenarios and hold them to their expect: blocks.
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+
+#include "app/args.hpp"
+#include "app/command.hpp"
+#include "core/error.hpp"
+#include "core/files.hpp"
+#include "teleop/expect.hpp"
+#include "teleop/loop.hpp"
+#include "teleop/outputs.hpp"
+
+namespace pcavr::app {
+namespace {
+
+std::vector<std::string> scenario_files(const std::vector<std::string>& inputs) {
+  std::vector<std::string> files;
+  for (const auto& in : inputs) {
+    const auto p = resolve_data_path(in);
+    if (std::filesystem::is_directory(p)) {
+      std::vector<std::string> dir;
+      for (const auto& e : std::filesystem::directory_iterator(p))
+        if (e.path().extension() == ".yaml") dir.push_back(e.path().string());
+      std::sort(dir.begin(), dir.end());
+      files.insert(files.end(), dir.begin(), dir.end());
+    } else if (std::filesystem::exists(p)) {
+      files.push_back(p.string());
+    } else {
+      throw InputError(in + ": no such scenario file or directory");
+    }
+  }
+  return files;
+}
+
+int run_check(const std::vector<std::string>& argv) {
+  const Args args(argv, {{"junit", true}, {"set", true, true}});
+  std::vector<std::string> inputs = args.positional();
+  if (inputs.empty()) inputs.push_back("config/scenarios");
+  const auto files = scenario_files(inputs);
+  if (files.empty()) throw InputError("no scenario files found");
+  std::vector<teleop::ScenarioCheck> checks;
+  bool bad_input = false;
+  for (const auto& f : files) {
+    teleop::ScenarioCheck c;
+    c.file = f;
+    c.name = std::filesystem::path(f).stem().string();
+    const auto t0 = std::chrono::steady_clock::now();
+    try {
+      const teleop::Scenario sc = teleop::load_scenario(f, args.values("set"));
+      teleop::RunOptions opt;
+      opt.record = false;
+      const teleop::RunResult r = teleop::run_scenario(sc, opt);
+      c.lines = teleop::check_expectations(sc.expect_yaml, teleop::metric_values(r.metrics), f);
+    } catch (const InputError& e) {
+      c.error = e.what();
+      bad_input = true;
+    }
+    c.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::string text;
+    for (const auto& l : c.lines)
+      text += (text.empty() ? "" : "; ") + l.metric + " " + l.measured + " " + l.bound + (l.pass ? "" : " FAILED");
+    if (!c.error.empty()) text = "error: " + c.error;
+    if (c.lines.empty() && c.error.empty()) text = "no expectations";
+    std::printf("%s %s: %s\n", c.pass() ? "PASS" : "FAIL", c.name.c_str(), text.c_str());
+    std::fflush(stdout);
+    checks.push_back(c);
+  }
+  if (args.has("junit")) write_file_atomic(args.value("junit"), teleop::junit_xml(checks));
+  const auto failed = std::count_if(checks.begin(), checks.end(), [](const auto& c) { return !c.pass(); });
+  std::printf("%zu passed, %ld failed\n", checks.size() - static_cast<std::size_t>(failed), static_cast<long>(failed));
+  if (bad_input) return static_cast<int>(ExitCode::kBadInput);
+  return failed ? static_cast<int>(ExitCode::kCheckFailed) : 0;
+}
+
+PCAVR_COMMAND("check", "run scenarios and check their expect: blocks (pass/fail, JUnit XML)",
+              "usage: pcavr check [SCENARIO.yaml|DIR ...] [--junit FILE] [--set key.path=value ...]\n\n"
+              "Runs every scenario (default: config/scenarios) and prints one line per scenario, PASS\n"
+              "or FAIL, with each measured metric against its bound. Exit code 1 when any expectation\n"
+              "fails, 2 when a scenario file is bad. --junit writes JUnit XML for CI systems.",
+              run_check);
+
+}  // namespace
+}  // namespace pcavr::app

@@ -1,0 +1,157 @@
+#include "teleop/outputs.hpp"
+
+#include <cstdio>
+#include <cstdlib>
+#include <sstream>
+
+#include "core/files.hpp"
+
+namespace pcavr::teleop {
+
+namespace {
+
+void put(std::string& s, double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, ",%.6f", v);
+  s += buf;
+}
+void put3(std::string& s, const Vec3& v) {
+  put(s, v.x());
+  put(s, v.y());
+  put(s, v.z());
+}
+
+}  // namespace
+
+std::string trajectory_csv(const RunResult& r) {
+  std::string s =
+      "t,hip_x,hip_y,hip_z,proxy_x,proxy_y,proxy_z,ree_x,ree_y,ree_z,"
+      "f_regional_x,f_regional_y,f_regional_z,f_attractive_x,f_attractive_y,f_attractive_z,"
+      "f_repulsive_x,f_repulsive_y,f_repulsive_z,f_total_x,f_total_y,f_total_z,"
+      "f_contact_x,f_contact_y,f_contact_z,in_contact,collision\n";
+  s.reserve(s.size() + r.trajectory.size() * 260);
+  char buf[32];
+  for (const auto& row : r.trajectory) {
+    std::snprintf(buf, sizeof buf, "%.3f", row.t_s);
+    s += buf;
+    put3(s, row.hip_m);
+    put3(s, row.proxy_m);
+    put3(s, row.ree_m);
+    put3(s, row.f_regional_N);
+    put3(s, row.f_attractive_N);
+    put3(s, row.f_repulsive_N);
+    put3(s, row.f_device_N);
+    put3(s, row.f_contact_N);
+    s += row.in_contact ? ",1" : ",0";
+    s += row.collision ? ",1\n" : ",0\n";
+  }
+  return s;
+}
+
+std::map<std::string, double> metric_values(const RunMetrics& m) {
+  return {{"reached", m.reached ? 1.0 : 0.0},
+          {"time_to_target_s", m.time_to_target_s},
+          {"proxy_time_to_target_s", m.proxy_time_to_target_s},
+          {"collisions", static_cast<double>(m.collisions)},
+          {"max_penetration_m", m.max_penetration_m},
+          {"max_force_N", m.max_force_N},
+          {"path_length_m", m.path_length_m},
+          {"guidance_jitter_N", m.guidance_jitter_N},
+          {"missed_deadlines", static_cast<double>(m.missed_deadlines)},
+          {"final_distance_m", m.final_distance_m},
+          {"duration_s", m.duration_s},
+          {"submovements", static_cast<double>(m.submovements)},
+          {"hand_effort_Ns", m.hand_effort_Ns}};
+}
+
+Json metrics_json(const Scenario& sc, const RunResult& r) {
+  const RunMetrics& m = r.metrics;
+  Json j = Json::object();
+  j["scenario"] = sc.name;
+  j["environment"] = sc.environment;
+  j["method"] = sc.environment == "II" ? sc.haptics.guidance.method : std::string("none");
+  j["operator"] = sc.operator_.kind == "simulated" ? sc.operator_.kind + ":" + sc.operator_.profile : sc.operator_.kind;
+  j["task"] = sc.task.kind;
+  j["target"] = sc.task.target;
+  j["seed"] = sc.seed;
+  j["reached"] = m.reached;
+  j["time_to_target_s"] = m.reached ? Json(m.time_to_target_s) : Json();
+  j["proxy_time_to_target_s"] = m.proxy_time_to_target_s >= 0 ? Json(m.proxy_time_to_target_s) : Json();
+  j["collisions"] = m.collisions;
+  j["max_penetration_m"] = m.max_penetration_m;
+  j["max_force_N"] = m.max_force_N;
+  j["path_length_m"] = m.path_length_m;
+  j["guidance_jitter_N"] = m.guidance_jitter_N;
+  j["missed_deadlines"] = m.missed_deadlines;
+  j["final_distance_m"] = m.final_distance_m;
+  j["duration_s"] = m.duration_s;
+  j["submovements"] = m.submovements;
+  j["hand_effort_Ns"] = m.hand_effort_Ns;
+  j["cloud_points"] = m.cloud_points;
+  Json goal = Json::array();
+  for (int i = 0; i < 3; ++i) goal.push_back(r.goal_m[i]);
+  j["goal_m"] = goal;
+  Json events = Json::array();
+  for (const auto& e : r.events) {
+    Json ev = Json::object();
+    ev["body"] = e.env_body;
+    ev["start_s"] = e.start_s;
+    ev["duration_s"] = e.duration_s();
+    ev["peak_penetration_m"] = e.peak_penetration_m;
+    ev["peak_normal_force_N"] = e.peak_normal_force_N;
+    events.push_back(ev);
+  }
+  j["collision_events"] = events;
+  Json versions = Json::object();
+  versions["pcavr"] = PCAVR_VERSION;
+  versions["mujoco"] = mj_versionString();
+  j["versions"] = versions;
+  return j;
+}
+
+std::string summary_paragraph(const Scenario& sc, const RunResult& r) {
+  const RunMetrics& m = r.metrics;
+  std::ostringstream o;
+  o.setf(std::ios::fixed);
+  o.precision(2);
+  o << sc.name << ": " << (sc.operator_.kind == "simulated" ? sc.operator_.profile + " simulated operator" : sc.operator_.kind + " operator")
+    << ", environment " << sc.environment
+    << (sc.environment == "II" ? " (regional + " + sc.haptics.guidance.method + " guidance)" : " (visual only)") << ", "
+    << sc.task.kind << " " << sc.task.target << ". ";
+  if (sc.task.kind != "free") {
+    if (m.reached) o << "Reached the target in " << m.time_to_target_s << " s";
+    else o << "Did not reach the target within " << m.duration_s << " s (" << 1000 * m.final_distance_m << " mm away at the end)";
+    o << "; ";
+  } else {
+    o << "Moved for " << m.duration_s << " s; ";
+  }
+  o << m.collisions << " collision" << (m.collisions == 1 ? "" : "s");
+  if (m.collisions) o << " (deepest " << 1000 * m.max_penetration_m << " mm)";
+  o << ", path " << m.path_length_m << " m, peak device force " << m.max_force_N << " N, guidance jitter "
+    << 1000 * m.guidance_jitter_N << " mN/tick";
+  if (sc.operator_.kind == "simulated") o << ", " << m.submovements << " submovements";
+  o << ". Simulated " << m.duration_s << " s in " << m.wall_s << " s wall (" << (m.wall_s > 0 ? m.duration_s / m.wall_s : 0.0)
+    << "x real time).";
+  return o.str();
+}
+
+std::vector<std::filesystem::path> write_run_outputs(const std::filesystem::path& dir, const Scenario& sc,
+                                                     const RunResult& r, bool plots) {
+  make_output_dir(dir);
+  write_file_atomic(dir / "trajectory.csv", trajectory_csv(r));
+  write_file_atomic(dir / "metrics.json", metrics_json(sc, r).dump());
+  std::vector<std::filesystem::path> written;
+  if (!plots) return written;
+  const auto script = source_root() / "scripts" / "plot_run.py";
+  const std::string cmd = "/usr/bin/python3 '" + script.string() + "' '" + dir.string() + "' >/dev/null 2>&1";
+  if (std::system(cmd.c_str()) != 0) {
+    std::fprintf(stderr, "pcavr run: warning: plots not written (%s failed; is python3-matplotlib installed?)\n",
+                 script.c_str());
+    return written;
+  }
+  for (const char* f : {"routes.png", "forces.png"})
+    if (std::filesystem::exists(dir / f)) written.push_back(dir / f);
+  return written;
+}
+
+}  // namespace pcavr::teleop

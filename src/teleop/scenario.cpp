@@ -1,0 +1,80 @@
+#include "teleop/scenario.hpp"
+
+#include <filesystem>
+
+#include "core/error.hpp"
+#include "core/files.hpp"
+#include "core/yaml.hpp"
+
+namespace pcavr::teleop {
+
+namespace {
+
+// Deep merge of `over` onto `base` (mappings merge key by key; anything else replaces).
+YAML::Node merged(const YAML::Node& base, const YAML::Node& over) {
+  if (!over.IsMap() || !base.IsMap()) return YAML::Clone(over);
+  YAML::Node out = YAML::Clone(base);
+  for (const auto& kv : over) {
+    const std::string key = kv.first.as<std::string>();
+    out[key] = out[key] ? merged(out[key], kv.second) : YAML::Clone(kv.second);
+  }
+  return out;
+}
+
+}  // namespace
+
+Scenario load_scenario(const std::string& path, const std::vector<std::string>& overrides) {
+  YamlNode doc = YamlNode::load_file(path);
+  if (!doc.is_map()) doc.fail("expected a scenario mapping");
+  YAML::Node root = YAML::Clone(doc.raw());
+  for (const auto& o : overrides) apply_override(root, o);
+  const YamlNode node(root, path, "");
+
+  Scenario sc;
+  sc.file = path;
+  sc.name = std::filesystem::path(path).stem().string();
+
+  // The two blocks that are not plain settings are taken out before the field list reads the rest.
+  YAML::Node plain = YAML::Clone(root);
+  YAML::Node params;
+  if (node.has("constraints")) {
+    const YamlNode c = node.at("constraints");
+    if (!c.is_map()) c.fail("expected a mapping with preset, method, params");
+    for (const auto& key : c.keys()) {
+      if (key == "preset") sc.constraints_preset = c.at(key).as_string();
+      else if (key == "method") sc.method = c.at(key).as_string();
+      else if (key == "params") params = c.at(key).raw();
+      else c.at(key).fail("unknown key '" + key + "' (known keys: preset, method, params)");
+    }
+    plain.remove("constraints");
+  }
+  if (node.has("expect")) {
+    const YamlNode e = node.at("expect");
+    if (!e.is_map()) e.fail("expected a mapping of metric: bound");
+    YAML::Emitter out;
+    out << e.raw();
+    sc.expect_yaml = out.c_str();
+    plain.remove("expect");
+  }
+  config::load_into(YamlNode(plain, path, ""), sc);
+
+  // Constraint parameters: the preset file, with the scenario's params merged over it.
+  const std::string preset = resolve_data_path(sc.constraints_preset).string();
+  YamlNode preset_doc = YamlNode::load_file(preset);
+  YAML::Node hp = params ? merged(preset_doc.raw(), params) : preset_doc.raw();
+  config::load_into(YamlNode(hp, params ? path + " (constraints.params over " + preset + ")" : preset, ""), sc.haptics);
+  if (!sc.method.empty()) {
+    if (sc.method != "laff" && sc.method != "pff" && sc.method != "none")
+      node.at("constraints").at("method").fail("'" + sc.method + "' is not one of: laff, pff, none");
+    sc.haptics.guidance.method = sc.method;
+  }
+  haptics::validate(sc.haptics, path);
+
+  if (sc.operator_.kind == "replay" && sc.operator_.path_file.empty())
+    node.at("operator").fail("a replay operator needs path_file");
+  if (sc.operator_.kind == "scripted" && sc.operator_.path_file.empty() && sc.operator_.waypoints_m.size() < 1)
+    node.at("operator").fail("a scripted operator needs waypoints_m or path_file");
+  return sc;
+}
+
+}  // namespace pcavr::teleop

@@ -1,0 +1,116 @@
+#pragma once
+// A scenario file (config/scenarios/*.yaml): scene, arm, device, operator and profile, task,
+// environment (I: visual only, II: regional + guidance constraints), constraint method and
+// parameters, cloud source, duration, seed and the expectations `pcavr check` holds it to.
+// Unknown keys, wrong types and out-of-range values are InputErrors naming file, line and key;
+// `--set key.path=value` overrides any key before it is read.
+#include <string>
+#include <vector>
+
+#include "core/config.hpp"
+#include "haptics/settings.hpp"
+#include "operator/mapping.hpp"
+#include "teleop/scene_cloud.hpp"
+
+namespace pcavr::teleop {
+
+struct OperatorSettings {
+  std::string kind = "simulated";       // scripted | replay | simulated
+  std::string profile = "experienced";  // simulated: experienced | novice
+  int seed_offset = 0;                  // added to the scenario seed for the operator's draws
+  std::string frame = "world";          // scripted/replay paths: world (base) or device frame
+  std::vector<Vec3> waypoints_m;        // scripted: visited at speed_m_per_s ...
+  double speed_m_per_s = 0.1;
+  std::string path_file;                // ... or timed rows t, x, y, z from a CSV (scripted/replay)
+  Vec3 device_start_m{0.05, 0.02, -0.025};  // stylus position at the start (device frame)
+
+  template <class V>
+  void visit(V& v) {
+    using config::Range;
+    v("kind", kind, "operator", config::Choices{{"scripted", "replay", "simulated"}});
+    v("profile", profile, "simulated operator profile", config::Choices{{"experienced", "novice"}});
+    v("seed_offset", seed_offset, "added to the scenario seed", Range{0, 1e9});
+    v("frame", frame, "frame of scripted/replayed paths", config::Choices{{"world", "device"}});
+    v("waypoints_m", waypoints_m, "scripted waypoints (m)");
+    v("speed_m_per_s", speed_m_per_s, "scripted speed (m/s)", Range{1e-4, 10.0});
+    v("path_file", path_file, "CSV with t, x, y, z rows");
+    v("device_start_m", device_start_m, "stylus start (m, device frame)");
+  }
+};
+
+struct TaskSettings {
+  std::string kind = "reach";       // reach (paper 000 Task II), free (Task I), press (paper 001 contact)
+  std::string start = "S";          // site where the tool starts
+  std::string target = "target_T1"; // body to reach or press
+  double tolerance_m = 0.02;        // reached: tool centre this close to the goal point ...
+  double dwell_s = 0.3;             // ... for this long
+
+  template <class V>
+  void visit(V& v) {
+    using config::Range;
+    v("kind", kind, "task", config::Choices{{"reach", "free", "press"}});
+    v("start", start, "start site");
+    v("target", target, "target body");
+    v("tolerance_m", tolerance_m, "success tolerance (m)", Range{1e-4, 1.0});
+    v("dwell_s", dwell_s, "success dwell (s)", Range{0.0, 60.0});
+  }
+};
+
+struct CloudSourceSettings {
+  std::string source = "scene";   // scene: exact surfaces sampled from MuJoCo; kinect: rendered
+  double rate_hz = 30.0;          // kinect: camera and cloud update rate
+  bool static_cloud = true;       // kinect: capture once at the start (the papers' static cloud)
+  SceneCloudSettings scene;
+
+  template <class V>
+  void visit(V& v) {
+    using config::Range;
+    v("source", source, "cloud source", config::Choices{{"scene", "kinect"}});
+    v("rate_hz", rate_hz, "camera update rate (Hz)", Range{0.1, 120.0});
+    v("static_cloud", static_cloud, "capture the cloud once at the start");
+    v("scene", scene, "scene-sampled cloud");
+  }
+};
+
+struct Scenario {
+  std::string file;                      // where it was loaded from (for messages)
+  std::string name;                      // file stem
+  std::string scene = "scenes/workcell.xml";
+  std::string arm = "config/arm_fast.yaml";
+  std::string device = "geomagic_touch";
+  op::MappingSettings mapping;
+  OperatorSettings operator_;
+  TaskSettings task;
+  std::string environment = "II";        // I: visual only; II: regional + guidance constraints
+  std::string constraints_preset = "config/haptics.yaml";
+  std::string method = "";               // overrides guidance.method when set: laff | pff | none
+  haptics::HapticsSettings haptics;      // preset + constraints.params, after overrides
+  CloudSourceSettings cloud;
+  double duration_s = 20.0;
+  int seed = 1;
+  bool stop_when_done = true;            // end the run once the task is reached and dwelt
+  std::string expect_yaml;               // the expect: block, kept as YAML text for `check`
+
+  template <class V>
+  void visit(V& v) {
+    using config::Range;
+    v("scene", scene, "MJCF scene");
+    v("arm", arm, "arm settings YAML");
+    v("device", device, "haptic device preset", config::Choices{{"geomagic_touch", "phantom_desktop"}});
+    v("mapping", mapping, "master-slave mapping (paper 000 eq. 2)");
+    v("operator", operator_, "operator");
+    v("task", task, "task");
+    v("environment", environment, "I (visual only) or II (haptic constraints)", config::Choices{{"I", "II"}});
+    v("cloud", cloud, "point cloud source");
+    v("duration_s", duration_s, "duration limit (s)", Range{0.001, 3600.0});
+    v("seed", seed, "seed of every random source", Range{0, 2147483647});
+    v("stop_when_done", stop_when_done, "stop once the task is done");
+  }
+};
+
+// Loads a scenario: parses the YAML, applies `overrides` (key.path=value), reads `constraints`
+// (preset file, method, params merged over the preset) and keeps `expect` for checks. Paths in
+// the file resolve against the source tree when not found as given.
+Scenario load_scenario(const std::string& path, const std::vector<std::string>& overrides = {});
+
+}  // namespace pcavr::teleop
