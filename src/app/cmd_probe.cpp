@@ -1,0 +1,190 @@
+// pcavr probe: run the constraint engine alone over a PCD cloud along a HIP path.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "app/args.hpp"
+#include "app/command.hpp"
+#include "cloud/pcd_io.hpp"
+#include "core/csv.hpp"
+#include "core/error.hpp"
+#include "core/files.hpp"
+#include "core/json.hpp"
+#include "haptics/engine.hpp"
+
+namespace pcavr::app {
+namespace {
+
+Vec3 parse_vec3(const std::string& text, const std::string& what) {
+  std::vector<double> v;
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    char* end = nullptr;
+    const double x = std::strtod(item.c_str(), &end);
+    if (item.empty() || *end != '\0' || !std::isfinite(x)) throw InputError(what + ": expected x,y,z in metres, got '" + text + "'");
+    v.push_back(x);
+  }
+  if (v.size() != 3) throw InputError(what + ": expected x,y,z in metres, got '" + text + "'");
+  return Vec3(v[0], v[1], v[2]);
+}
+
+struct HipPath {
+  std::vector<double> t;
+  std::vector<Vec3> p;
+  Vec3 at(double time) const {
+    if (time <= t.front()) return p.front();
+    if (time >= t.back()) return p.back();
+    const auto it = std::upper_bound(t.begin(), t.end(), time);
+    const std::size_t i = static_cast<std::size_t>(it - t.begin());
+    const double a = (time - t[i - 1]) / (t[i] - t[i - 1]);
+    return (1 - a) * p[i - 1] + a * p[i];
+  }
+};
+
+HipPath load_path(const std::string& file) {
+  const CsvTable table = read_numeric_csv(file, 4);
+  HipPath path;
+  for (std::size_t r = 0; r < table.rows.size(); ++r) {
+    const auto& row = table.rows[r];
+    if (!path.t.empty() && !(row[0] > path.t.back()))
+      throw InputError(file + ": data row " + std::to_string(r + 1) + ": times must increase (t = " + format_double(row[0]) + ")");
+    path.t.push_back(row[0]);
+    path.p.emplace_back(row[1], row[2], row[3]);
+  }
+  if (path.t.empty()) throw InputError(file + ": no path rows (expected t, x, y, z per line)");
+  return path;
+}
+
+std::string fmt(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.9g", x);
+  return buf;
+}
+
+int run_probe(const std::vector<std::string>& argv) {
+  const Args args(argv, {{"path", true}, {"out", true}, {"config", true}, {"target", true}, {"target-label", true, true}});
+  if (args.positional().size() != 1) throw InputError("expected one PCD cloud (see pcavr probe --help)");
+  if (!args.has("path")) throw InputError("--path HIP.csv is required");
+  if (!args.has("out")) throw InputError("--out DIR is required");
+  const std::string cloud_file = resolve_data_path(args.positional()[0]).string();
+  const std::string path_file = resolve_data_path(args.value("path")).string();
+  const std::string config_file = resolve_data_path(args.value("config", "config/haptics.yaml")).string();
+
+  // Everything is read and checked before anything is written.
+  const haptics::HapticsSettings settings = haptics::load_haptics_settings(config_file);
+  std::size_t dropped = 0;
+  const cloud::PointCloud cloud = cloud::read_pcd(cloud_file, &dropped);
+  const HipPath path = load_path(path_file);
+  haptics::ConstraintModel model(settings, config_file);
+  std::vector<std::int32_t> target_labels;
+  for (const auto& s : args.values("target-label")) {
+    char* end = nullptr;
+    const long v = std::strtol(s.c_str(), &end, 10);
+    if (s.empty() || *end != '\0') throw InputError("--target-label: expected an integer label, got '" + s + "'");
+    target_labels.push_back(static_cast<std::int32_t>(v));
+  }
+  if (!target_labels.empty() && !cloud.has_labels()) throw InputError("--target-label: " + cloud_file + " has no label field");
+  model.set_target_labels(target_labels);
+  if (args.has("target")) model.set_target(parse_vec3(args.value("target"), "--target"));
+  const std::filesystem::path out_dir = args.value("out");
+
+  const auto b0 = std::chrono::steady_clock::now();
+  model.update_cloud(cloud);
+  const double build_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - b0).count();
+
+  const double dt = settings.tick_s;
+  const long ticks = static_cast<long>(std::floor((path.t.back() - path.t.front()) / dt + 1e-9)) + 1;
+  if (ticks > 100'000'000) throw InputError(path_file + ": path too long for tick_s = " + format_double(dt));
+  haptics::ConstraintState state;
+  haptics::TickOutput out;
+  std::vector<double> tick_us;
+  tick_us.reserve(static_cast<std::size_t>(ticks));
+  std::string csv =
+      "t,hip_x,hip_y,hip_z,proxy_x,proxy_y,proxy_z,f_regional_x,f_regional_y,f_regional_z,"
+      "f_attractive_x,f_attractive_y,f_attractive_z,f_repulsive_x,f_repulsive_y,f_repulsive_z,"
+      "f_total_x,f_total_y,f_total_z\n";
+  const double r_tool = settings.regional.tool_radius_m;
+  double max_pen = 0, max_force = 0, jitter_sq = 0;
+  Vec3 prev_f = Vec3::Zero();
+  for (long k = 0; k < ticks; ++k) {
+    const double t = path.t.front() + k * dt;
+    const Vec3 hip = path.at(t);
+    const auto t0 = std::chrono::steady_clock::now();
+    haptics::tick(model, state, hip, out);
+    tick_us.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
+    const double d = haptics::nearest_distance(model.index(), model.forbidden_mask(), out.proxy_m, r_tool);
+    max_pen = std::max(max_pen, r_tool - std::min(d, r_tool));
+    max_force = std::max(max_force, out.f_device_N.norm());
+    if (k > 0) jitter_sq += (out.f_device_N - prev_f).squaredNorm();
+    prev_f = out.f_device_N;
+    const Vec3* cols[] = {&hip, &out.proxy_m, &out.f_regional_N, &out.f_attractive_N, &out.f_repulsive_N, &out.f_device_N};
+    csv += fmt(t);
+    for (const Vec3* v : cols)
+      for (int i = 0; i < 3; ++i) (csv += ',') += fmt((*v)[i]);
+    csv += '\n';
+  }
+  std::vector<double> sorted = tick_us;
+  std::sort(sorted.begin(), sorted.end());
+
+  Json summary = Json::object();
+  summary["cloud"] = cloud_file;
+  summary["points"] = cloud.size();
+  summary["dropped_nan_points"] = dropped;
+  summary["frame"] = cloud.frame;
+  summary["config"] = config_file;
+  summary["backend"] = settings.index.backend;
+  summary["guidance"] = settings.guidance.method;
+  summary["obstacle_clusters"] = model.obstacle_count();
+  if (model.has_target()) summary["target_m"] = Json(Json::Array{model.target_m().x(), model.target_m().y(), model.target_m().z()});
+  summary["ticks"] = ticks;
+  summary["tick_s"] = dt;
+  summary["contact_ticks"] = state.contact_ticks;
+  summary["depenetrations"] = state.depenetrations;
+  summary["max_penetration_m"] = max_pen;
+  summary["max_force_N"] = max_force;
+  // RMS of the tick-to-tick change of the commanded force (N): 0 for a constant force.
+  summary["force_jitter_N"] = ticks > 1 ? std::sqrt(jitter_sq / static_cast<double>(ticks - 1)) : 0.0;
+  Json timing = Json::object();
+  timing["index_build_ms"] = build_ms;
+  timing["tick_median_us"] = sorted[sorted.size() / 2];
+  timing["tick_p99_us"] = sorted[std::min(sorted.size() - 1, sorted.size() * 99 / 100)];
+  timing["tick_max_us"] = sorted.back();
+  summary["timing"] = timing;
+
+  make_output_dir(out_dir);
+  write_file_atomic(out_dir / "probe.csv", csv);
+  write_file_atomic(out_dir / "summary.json", summary.dump() + "\n");
+  std::printf("probe          %ld ticks over %zu points (%s back-end, %s guidance)\n", ticks, cloud.size(),
+              settings.index.backend.c_str(), settings.guidance.method.c_str());
+  std::printf("penetration    max %.3f mm of the %.1f mm tool sphere into the cloud\n", 1e3 * max_pen, 1e3 * r_tool);
+  std::printf("force          max %.3f N, jitter %.4f N rms per tick\n", max_force, ticks > 1 ? std::sqrt(jitter_sq / (ticks - 1)) : 0.0);
+  std::printf("timing         index build %.2f ms, tick median %.2f us, p99 %.2f us\n", build_ms, sorted[sorted.size() / 2],
+              sorted[std::min(sorted.size() - 1, sorted.size() * 99 / 100)]);
+  std::printf("wrote          %s, %s\n", (out_dir / "probe.csv").string().c_str(), (out_dir / "summary.json").string().c_str());
+  return 0;
+}
+
+PCAVR_COMMAND("probe", "run the haptic constraint engine over a PCD cloud along a HIP path",
+              "usage: pcavr probe CLOUD.pcd --path HIP.csv --out DIR [--config FILE] [--target x,y,z]\n"
+              "                  [--target-label N]...\n\n"
+              "Runs the regional constraint (non-tunnelling proxy for the spherical tool) and the\n"
+              "guidance constraint (LAFF or robot-centred PFF) at every haptic tick along the HIP path,\n"
+              "in the cloud's own frame, and writes DIR/probe.csv (per tick: t, HIP, proxy, regional,\n"
+              "attractive, repulsive and total device force, SI units) and DIR/summary.json (ticks, max\n"
+              "penetration of the tool sphere into the cloud's points, max force, force jitter, index\n"
+              "build time, tick median and p99).\n\n"
+              "  --path FILE        HIP path: rows 't, x, y, z' (s, m), linearly interpolated per tick\n"
+              "  --out DIR          output folder (created; files are written atomically)\n"
+              "  --config FILE      constraint parameters (default config/haptics.yaml;\n"
+              "                     config/haptics_paper.yaml holds the papers' literal values)\n"
+              "  --target x,y,z     attractive pole (m); default: centroid of the --target-label points\n"
+              "  --target-label N   points with PCD label N are the target (repeatable); with a label\n"
+              "                     field, label 0 is the table (forbidden, no obstacle) and every other\n"
+              "                     label one obstacle cluster; without one, every point is an obstacle",
+              run_probe);
+
+}  // namespace
+}  // namespace pcavr::app

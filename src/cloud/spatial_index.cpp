@@ -1,0 +1,268 @@
+// The pcavr back-end: a uniform voxel hash grid (cell list). Points are counting-sorted by
+// (cell, slot) into SoA arrays, so a query visits the cells overlapping its sphere and hands each
+// cell's per-slot run to the sink after an exact distance filter. Build is O(n) with a small
+// open-addressing table of occupied cells; no per-cell heap objects.
+#include "cloud/spatial_index.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "core/error.hpp"
+
+namespace pcavr::cloud {
+
+std::string backend_name(IndexBackend b) {
+  switch (b) {
+    case IndexBackend::kPcavr: return "pcavr";
+    case IndexBackend::kPclKdtree: return "pcl_kdtree";
+    case IndexBackend::kPclOctree: return "pcl_octree";
+  }
+  return "?";
+}
+
+IndexBackend parse_backend(const std::string& name, const std::string& what) {
+  if (name == "pcavr") return IndexBackend::kPcavr;
+  if (name == "pcl_kdtree") return IndexBackend::kPclKdtree;
+  if (name == "pcl_octree") return IndexBackend::kPclOctree;
+  throw InputError(what + ": unknown index back-end '" + name + "' (expected pcavr, pcl_kdtree or pcl_octree)");
+}
+
+// Defined in spatial_index_pcl.cpp (keeps PCL headers out of here).
+std::unique_ptr<SpatialIndex> make_pcl_kdtree_index();
+std::unique_ptr<SpatialIndex> make_pcl_octree_index(double resolution_m);
+
+namespace {
+
+inline std::uint64_t hash_key(std::uint64_t k) { return k * 0x9E3779B97F4A7C15ull; }
+
+class VoxelHashIndex final : public SpatialIndex {
+ public:
+  explicit VoxelHashIndex(double cell_m) : cell_m_(static_cast<float>(cell_m)), inv_cell_(1.0f / static_cast<float>(cell_m)) {}
+
+  IndexBuildStats build(const std::vector<Eigen::Vector3f>& p_m, const std::vector<std::uint8_t>& slot) override {
+    IndexBuildStats st;
+    const std::size_t n_in = p_m.size();
+    const bool slots = !slot.empty();
+    // Bounds of the finite points fix the grid origin.
+    Eigen::Vector3f lo = Eigen::Vector3f::Constant(std::numeric_limits<float>::max());
+    std::size_t finite = 0;
+    for (std::size_t i = 0; i < n_in; ++i) {
+      const Eigen::Vector3f& p = p_m[i];
+      if (!std::isfinite(p.x()) || !std::isfinite(p.y()) || !std::isfinite(p.z())) continue;
+      lo = lo.cwiseMin(p);
+      ++finite;
+    }
+    st.dropped = n_in - finite;
+    origin_ = finite ? lo : Eigen::Vector3f::Zero();
+
+    // Slots in use decide the per-cell run layout (cell-major, slot-minor).
+    n_slots_ = 1;
+    if (slots)
+      for (std::size_t i = 0; i < n_in && i < slot.size(); ++i)
+        if (slot[i] < kMaxSlots) n_slots_ = std::max<int>(n_slots_, slot[i] + 1);
+
+    // Table of occupied cells: open addressing, sized from the point count, grown if crowded.
+    std::size_t cap = 1024;
+    while (cap < finite / 8) cap <<= 1;
+    reset_table(cap);
+    cell_of_.resize(n_in);
+    n_cells_ = 0;
+    cell_key_.clear();
+    for (std::size_t i = 0; i < n_in; ++i) {
+      const Eigen::Vector3f& p = p_m[i];
+      const std::uint8_t s = slots ? slot[i] : 0;
+      if (s >= kMaxSlots || !std::isfinite(p.x()) || !std::isfinite(p.y()) || !std::isfinite(p.z())) {
+        cell_of_[i] = kNone;
+        continue;
+      }
+      const std::uint64_t key = key_of(p);
+      cell_of_[i] = find_or_insert(key);
+    }
+    // Counting sort by (cell, slot).
+    const std::size_t runs = n_cells_ * static_cast<std::size_t>(n_slots_);
+    run_begin_.assign(runs + 1, 0);
+    for (std::size_t i = 0; i < n_in; ++i)
+      if (cell_of_[i] != kNone) ++run_begin_[cell_of_[i] * n_slots_ + (slots ? slot[i] : 0) + 1];
+    for (std::size_t r = 0; r < runs; ++r) run_begin_[r + 1] += run_begin_[r];
+    const std::size_t n = run_begin_[runs];
+    x_.resize(n);
+    y_.resize(n);
+    z_.resize(n);
+    idx_.resize(n);
+    fill_.assign(run_begin_.begin(), run_begin_.end() - 1);
+    for (std::size_t i = 0; i < n_in; ++i) {
+      if (cell_of_[i] == kNone) continue;
+      const std::uint32_t at = fill_[cell_of_[i] * n_slots_ + (slots ? slot[i] : 0)]++;
+      x_[at] = p_m[i].x();
+      y_[at] = p_m[i].y();
+      z_[at] = p_m[i].z();
+      idx_[at] = static_cast<std::uint32_t>(i);
+    }
+    st.points = n;
+    st.cells = n_cells_;
+    return st;
+  }
+
+  void radius_query(const Eigen::Vector3f& q, float r, std::uint32_t mask, NeighbourSink& sink) const override {
+    if (n_cells_ == 0 || !(r >= 0) || !std::isfinite(q.x()) || !std::isfinite(q.y()) || !std::isfinite(q.z())) return;
+    const float r2 = r * r;
+    const float rs = r * 1.0001f + 1e-6f;  // slack against rounding; the exact test is per point
+    const Eigen::Vector3f a = (q - Eigen::Vector3f::Constant(rs) - origin_) * inv_cell_;
+    const Eigen::Vector3f b = (q + Eigen::Vector3f::Constant(rs) - origin_) * inv_cell_;
+    // Cells wholly below the origin hold no points; clamp there and bail out if the sphere
+    // misses the grid entirely or is absurdly large relative to the cells.
+    if (b.x() < 0 || b.y() < 0 || b.z() < 0) return;
+    const long ix0 = std::max(0L, static_cast<long>(std::floor(a.x()))), ix1 = static_cast<long>(std::floor(b.x()));
+    const long iy0 = std::max(0L, static_cast<long>(std::floor(a.y()))), iy1 = static_cast<long>(std::floor(b.y()));
+    const long iz0 = std::max(0L, static_cast<long>(std::floor(a.z()))), iz1 = static_cast<long>(std::floor(b.z()));
+    const double box_cells = double(ix1 - ix0 + 1) * double(iy1 - iy0 + 1) * double(iz1 - iz0 + 1);
+    if (ix1 > kMaxCoord || iy1 > kMaxCoord || iz1 > kMaxCoord || box_cells > 4.0 * double(n_cells_) + 64.0) {
+      // Huge sphere or outside the keyable range: scanning every occupied cell is cheaper (and exact).
+      for (std::size_t c = 0; c < n_cells_; ++c) visit_cell(c, q, r2, mask, sink);
+      return;
+    }
+    const Eigen::Vector3f qg = (q - origin_) * inv_cell_;  // query in cell units
+    const float rc = r * inv_cell_;
+    const float rc2 = rc * rc;
+    for (long ix = ix0; ix <= ix1; ++ix) {
+      const float ddx = axis_gap(qg.x(), ix);
+      for (long iy = iy0; iy <= iy1; ++iy) {
+        const float ddy = axis_gap(qg.y(), iy);
+        if (ddx * ddx + ddy * ddy > rc2 * 1.0001f + 1e-6f) continue;
+        for (long iz = iz0; iz <= iz1; ++iz) {
+          const float ddz = axis_gap(qg.z(), iz);
+          // Cull cells whose box lies outside the sphere (with slack: the exact test is per point).
+          if (ddx * ddx + ddy * ddy + ddz * ddz > rc2 * 1.0001f + 1e-6f) continue;
+          const std::uint32_t c = find(pack(ix, iy, iz));
+          if (c != kNone) visit_cell(c, q, r2, mask, sink);
+        }
+      }
+    }
+  }
+
+  IndexBackend backend() const override { return IndexBackend::kPcavr; }
+  std::size_t size() const override { return x_.size(); }
+
+ private:
+  static constexpr std::uint32_t kNone = 0xFFFFFFFFu;
+  static constexpr long kMaxCoord = (1L << 21) - 1;
+
+  static float axis_gap(float qc, long i) {
+    const float lo = static_cast<float>(i), hi = lo + 1.0f;
+    return qc < lo ? lo - qc : (qc > hi ? qc - hi : 0.0f);
+  }
+  static std::uint64_t pack(long ix, long iy, long iz) {
+    return (static_cast<std::uint64_t>(ix) << 42) | (static_cast<std::uint64_t>(iy) << 21) | static_cast<std::uint64_t>(iz);
+  }
+  std::uint64_t key_of(const Eigen::Vector3f& p) const {
+    const Eigen::Vector3f g = (p - origin_) * inv_cell_;
+    const long ix = std::min(kMaxCoord, std::max(0L, static_cast<long>(std::floor(g.x()))));
+    const long iy = std::min(kMaxCoord, std::max(0L, static_cast<long>(std::floor(g.y()))));
+    const long iz = std::min(kMaxCoord, std::max(0L, static_cast<long>(std::floor(g.z()))));
+    return pack(ix, iy, iz);
+  }
+
+  void reset_table(std::size_t cap) {
+    table_key_.assign(cap, kEmptyKey);
+    table_cell_.assign(cap, kNone);
+    mask_ = cap - 1;
+    shift_ = 64 - static_cast<int>(std::log2(static_cast<double>(cap)) + 0.5);
+  }
+  std::uint32_t find(std::uint64_t key) const {
+    std::size_t h = static_cast<std::size_t>(hash_key(key) >> shift_);
+    while (true) {
+      const std::uint64_t k = table_key_[h];
+      if (k == key) return table_cell_[h];
+      if (k == kEmptyKey) return kNone;
+      h = (h + 1) & mask_;
+    }
+  }
+  std::uint32_t find_or_insert(std::uint64_t key) {
+    std::size_t h = static_cast<std::size_t>(hash_key(key) >> shift_);
+    while (true) {
+      const std::uint64_t k = table_key_[h];
+      if (k == key) return table_cell_[h];
+      if (k == kEmptyKey) break;
+      h = (h + 1) & mask_;
+    }
+    if (2 * (n_cells_ + 1) > table_key_.size()) {
+      grow();
+      return find_or_insert(key);
+    }
+    table_key_[h] = key;
+    table_cell_[h] = static_cast<std::uint32_t>(n_cells_);
+    cell_key_.push_back(key);
+    return static_cast<std::uint32_t>(n_cells_++);
+  }
+  void grow() {
+    reset_table(table_key_.size() * 2);
+    for (std::size_t c = 0; c < n_cells_; ++c) {
+      std::size_t h = static_cast<std::size_t>(hash_key(cell_key_[c]) >> shift_);
+      while (table_key_[h] != kEmptyKey) h = (h + 1) & mask_;
+      table_key_[h] = cell_key_[c];
+      table_cell_[h] = static_cast<std::uint32_t>(c);
+    }
+  }
+
+  void visit_cell(std::size_t c, const Eigen::Vector3f& q, float r2, std::uint32_t mask, NeighbourSink& sink) const {
+    for (int s = 0; s < n_slots_; ++s) {
+      if (!(mask >> s & 1u)) continue;
+      const std::size_t run = c * n_slots_ + s;
+      const std::uint32_t b = run_begin_[run], e = run_begin_[run + 1];
+      if (b == e) continue;
+      // Exact filter into contiguous chunks: consecutive accepted points are handed over as one
+      // block without copying.
+      std::uint32_t i = b;
+      while (i < e) {
+        while (i < e && !within_radius(x_[i], y_[i], z_[i], q, r2)) ++i;
+        const std::uint32_t j0 = i;
+        while (i < e && within_radius(x_[i], y_[i], z_[i], q, r2)) ++i;
+        if (i > j0) sink.block(static_cast<std::uint8_t>(s), &x_[j0], &y_[j0], &z_[j0], &idx_[j0], i - j0);
+      }
+    }
+  }
+
+  static constexpr std::uint64_t kEmptyKey = ~0ull;
+  float cell_m_, inv_cell_;
+  Eigen::Vector3f origin_ = Eigen::Vector3f::Zero();
+  int n_slots_ = 1;
+  std::size_t n_cells_ = 0;
+  std::size_t mask_ = 0;
+  int shift_ = 54;
+  std::vector<std::uint64_t> table_key_;
+  std::vector<std::uint32_t> table_cell_;
+  std::vector<std::uint64_t> cell_key_;
+  std::vector<std::uint32_t> cell_of_, run_begin_, fill_;
+  std::vector<float> x_, y_, z_;
+  std::vector<std::uint32_t> idx_;
+};
+
+class CollectSink final : public NeighbourSink {
+ public:
+  std::vector<std::uint32_t> out;
+  void block(std::uint8_t, const float*, const float*, const float*, const std::uint32_t* index, std::size_t n) override {
+    out.insert(out.end(), index, index + n);
+  }
+};
+
+}  // namespace
+
+std::unique_ptr<SpatialIndex> make_spatial_index(IndexBackend backend, double cell_size_m, double octree_resolution_m) {
+  if (!(cell_size_m > 0) || !(octree_resolution_m > 0)) throw InputError("spatial index: cell size and octree resolution must be > 0 m");
+  switch (backend) {
+    case IndexBackend::kPcavr: return std::make_unique<VoxelHashIndex>(cell_size_m);
+    case IndexBackend::kPclKdtree: return make_pcl_kdtree_index();
+    case IndexBackend::kPclOctree: return make_pcl_octree_index(octree_resolution_m);
+  }
+  return nullptr;
+}
+
+std::vector<std::uint32_t> radius_indices(const SpatialIndex& index, const Eigen::Vector3f& q_m, float r_m) {
+  CollectSink sink;
+  index.radius_query(q_m, r_m, sink);
+  std::sort(sink.out.begin(), sink.out.end());
+  return std::move(sink.out);
+}
+
+}  // namespace pcavr::cloud

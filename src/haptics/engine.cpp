@@ -1,0 +1,425 @@
+#include "haptics/engine.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "core/error.hpp"
+#include "haptics/guidance_math.hpp"
+
+namespace pcavr::haptics {
+
+using cloud::kMaxSlots;
+using cloud::NeighbourSink;
+using cloud::SpatialIndex;
+
+namespace {
+
+constexpr double kEps_m = 1e-6;  // proxy stops this far short of a contact
+constexpr double kSmoothNormalCos = 0.9;  // implicit vs exact contact normal within ~25 deg
+
+Eigen::Vector3f to_f(const Vec3& v) { return v.cast<float>(); }
+
+// Per-slot implicit-surface sums (eq. 3-6) plus the nearest point, for one query.
+class SurfaceSink final : public NeighbourSink {
+ public:
+  SurfaceSink(const Vec3& q, double R) : q_(q), qf_(to_f(q)), R_(R) {}
+  void block(std::uint8_t slot, const float* x, const float* y, const float* z, const std::uint32_t*, std::size_t n) override {
+    accumulate_surface(sums[slot], qf_, R_, x, y, z, n);
+    used |= 1u << slot;
+    for (std::size_t i = 0; i < n; ++i) {
+      const double dx = x[i] - q_.x(), dy = y[i] - q_.y(), dz = z[i] - q_.z();
+      min_d2 = std::min(min_d2, dx * dx + dy * dy + dz * dz);
+    }
+  }
+  SurfaceSums combined(std::uint32_t mask) const {
+    SurfaceSums c;
+    for (int s = 0; s < kMaxSlots; ++s) {
+      if (!((used & mask) >> s & 1u)) continue;
+      c.w += sums[s].w;
+      c.w_rel += sums[s].w_rel;
+      c.lo_m = c.lo_m.cwiseMin(sums[s].lo_m);
+      c.hi_m = c.hi_m.cwiseMax(sums[s].hi_m);
+      c.n += sums[s].n;
+    }
+    return c;
+  }
+  std::array<SurfaceSums, kMaxSlots> sums{};
+  std::uint32_t used = 0;
+  double min_d2 = 1e300;
+
+ private:
+  Vec3 q_;
+  Eigen::Vector3f qf_;
+  double R_;
+};
+
+// Sums by distance shell (inner, middle, outer third of R) for the robot-centred PFF.
+class ShellSink final : public NeighbourSink {
+ public:
+  ShellSink(const Vec3& q, double R) : q_(q), qf_(to_f(q)), R_(R) {}
+  void block(std::uint8_t, const float* x, const float* y, const float* z, const std::uint32_t*, std::size_t n) override {
+    for (std::size_t i = 0; i < n; ++i) {
+      const double dx = x[i] - q_.x(), dy = y[i] - q_.y(), dz = z[i] - q_.z();
+      const double d = std::sqrt(dx * dx + dy * dy + dz * dz);
+      const int k = std::min(2, static_cast<int>(3.0 * d / R_));
+      accumulate_surface(shell[k], qf_, R_, x + i, y + i, z + i, 1);
+    }
+  }
+  std::array<SurfaceSums, 3> shell{};
+
+ private:
+  Vec3 q_;
+  Eigen::Vector3f qf_;
+  double R_;
+};
+
+// Earliest contact of a sphere moving p0 -> p0 + d with any point.
+class SweepSink final : public NeighbourSink {
+ public:
+  SweepSink(const Vec3& p0, const Vec3& d, double r) : p0_(p0), d_(d), a_(d.squaredNorm()), r2_(r * r) {}
+  void block(std::uint8_t, const float* x, const float* y, const float* z, const std::uint32_t*, std::size_t n) override {
+    for (std::size_t i = 0; i < n; ++i) {
+      const Vec3 m(p0_.x() - x[i], p0_.y() - y[i], p0_.z() - z[i]);
+      const double b = d_.dot(m);
+      const double c = m.squaredNorm() - r2_;
+      double t;
+      if (c <= 0) {
+        if (b >= 0) continue;  // already touching but moving away
+        t = 0;
+      } else {
+        if (b >= 0) continue;  // moving away from this point
+        const double disc = b * b - a_ * c;
+        if (disc < 0) continue;
+        t = (-b - std::sqrt(disc)) / a_;
+      }
+      if (t < t_hit) {
+        t_hit = t;
+        hit = Vec3(x[i], y[i], z[i]);
+      }
+    }
+  }
+  double t_hit = 2.0;
+  Vec3 hit = Vec3::Zero();
+
+ private:
+  Vec3 p0_, d_;
+  double a_, r2_;
+};
+
+// Largest push along n that moves a sphere at p off every point inside it.
+class PushSink final : public NeighbourSink {
+ public:
+  PushSink(const Vec3& p, const Vec3& n, double r) : p_(p), n_(n), r2_(r * r) {}
+  void block(std::uint8_t, const float* x, const float* y, const float* z, const std::uint32_t*, std::size_t n) override {
+    for (std::size_t i = 0; i < n; ++i) {
+      const Vec3 m(x[i] - p_.x(), y[i] - p_.y(), z[i] - p_.z());
+      const double nm = n_.dot(m);
+      const double disc = nm * nm - m.squaredNorm() + r2_;
+      if (disc <= 0) continue;
+      push = std::max(push, nm + std::sqrt(disc));
+      ++inside;
+    }
+  }
+  double push = 0;
+  int inside = 0;
+
+ private:
+  Vec3 p_, n_;
+  double r2_;
+};
+
+// Half-space n.x >= c of the god-object's constraint set.
+struct Plane {
+  Vec3 n;
+  double c;
+};
+
+// Closest point to x0 satisfying every plane (at most 3, active-set); false when degenerate.
+bool project_to_planes(const Vec3& x0, const Plane* pl, int count, Vec3* out) {
+  int active[3];
+  int na = 0;
+  Vec3 x = x0;
+  for (int pass = 0; pass < 3; ++pass) {
+    bool changed = false;
+    for (int i = 0; i < count; ++i) {
+      if (pl[i].n.dot(x) >= pl[i].c - 1e-12) continue;
+      bool already = false;
+      for (int k = 0; k < na; ++k) already |= active[k] == i;
+      if (already || na == 3) return false;
+      active[na++] = i;
+      changed = true;
+      // Least-norm correction onto the active planes: x = x0 + N lambda, N^T x = c.
+      Eigen::Matrix3d G = Eigen::Matrix3d::Identity();
+      Vec3 rhs = Vec3::Zero();
+      Eigen::Matrix<double, 3, 3> N = Eigen::Matrix3d::Zero();
+      for (int k = 0; k < na; ++k) N.col(k) = pl[active[k]].n;
+      for (int a = 0; a < na; ++a) {
+        rhs[a] = pl[active[a]].c - pl[active[a]].n.dot(x0);
+        for (int b = 0; b < na; ++b) G(a, b) = pl[active[a]].n.dot(pl[active[b]].n);
+      }
+      Vec3 lambda = Vec3::Zero();
+      if (na == 1) {
+        lambda[0] = rhs[0];
+      } else if (na == 2) {
+        const double det = G(0, 0) * G(1, 1) - G(0, 1) * G(1, 0);
+        if (std::abs(det) < 1e-6) return false;
+        lambda[0] = (G(1, 1) * rhs[0] - G(0, 1) * rhs[1]) / det;
+        lambda[1] = (G(0, 0) * rhs[1] - G(1, 0) * rhs[0]) / det;
+      } else {
+        if (std::abs(G.determinant()) < 1e-6) return false;
+        lambda = G.inverse() * rhs;
+      }
+      x = x0 + N * lambda;
+    }
+    if (!changed) break;
+  }
+  for (int i = 0; i < count; ++i)
+    if (pl[i].n.dot(x) < pl[i].c - 1e-9) return false;
+  *out = x;
+  return true;
+}
+
+}  // namespace
+
+LocalSurface surface_at(const SpatialIndex& index, std::uint32_t mask, const Vec3& q_m, double radius_m) {
+  SurfaceSink sink(q_m, radius_m);
+  index.radius_query(to_f(q_m), static_cast<float>(radius_m), mask, sink);
+  return surface_from_sums(sink.combined(mask), q_m);
+}
+
+double sweep_sphere(const SpatialIndex& index, std::uint32_t mask, const Vec3& p0_m, const Vec3& d_m, double r_m, Vec3* hit_m) {
+  SweepSink sink(p0_m, d_m, r_m);
+  const double L = d_m.norm();
+  if (!(L > 0)) return 2.0;
+  index.radius_query(to_f(p0_m + 0.5 * d_m), static_cast<float>(0.5 * L + r_m + 1e-6), mask, sink);
+  if (sink.t_hit <= 1.0 && hit_m) *hit_m = sink.hit;
+  return sink.t_hit <= 1.0 ? sink.t_hit : 2.0;
+}
+
+double nearest_distance(const SpatialIndex& index, std::uint32_t mask, const Vec3& q_m, double max_m) {
+  SurfaceSink sink(q_m, max_m);
+  index.radius_query(to_f(q_m), static_cast<float>(max_m), mask, sink);
+  return sink.min_d2 < 1e299 ? std::sqrt(sink.min_d2) : max_m + 1;
+}
+
+Vec3 laff_repulsion(const SpatialIndex& index, std::uint32_t obstacle_mask, const GuidanceSettings& g, const Vec3& p,
+                    const Vec3& v, int* predictions) {
+  Vec3 u_rep = Vec3::Zero();
+  int used = 0;
+  const double R = g.influence_radius_m;
+  SurfaceSink here(p, R);
+  index.radius_query(to_f(p), static_cast<float>(R), obstacle_mask, here);
+  // paper 000 eq. (13): one term per obstacle cluster n
+  for (int s = 0; s < kMaxSlots; ++s) {
+    if (!((here.used & obstacle_mask) >> s & 1u)) continue;
+    const LocalSurface surf = surface_from_sums(here.sums[s], p);
+    if (!surf.valid) continue;
+    // Step 1: d_t, the repulsive direction at the REE; gate on d_t . v < 0
+    const Vec3 d_t = surf.en;
+    if (!approaching(d_t, v)) continue;
+    u_rep += sigmoid_repulsion(implicit_value(surf, p), d_t, g.gamma_per_m);  // eq. (11)
+    // Step 2: predict along d_t in steps of R_l while a surface lies ahead, at most N_max
+    for (int i = 1; i <= g.prediction_steps; ++i) {
+      const Vec3 es = p + (i * R) * d_t;
+      const LocalSurface ahead = surface_at(index, obstacle_mask, es, R);
+      if (!ahead.valid) break;
+      // Step 3: weighted contribution of the predicted point, eq. (12)-(13)
+      u_rep += prediction_weight(p, es) * sigmoid_repulsion(implicit_value(ahead, es), ahead.en, g.gamma_per_m);
+      ++used;
+    }
+  }
+  if (predictions) *predictions = used;
+  return u_rep;
+}
+
+Vec3 pff_repulsion(const SpatialIndex& index, std::uint32_t obstacle_mask, const GuidanceSettings& g, const Vec3& p, const Vec3& v) {
+  ShellSink sink(p, g.influence_radius_m);
+  index.radius_query(to_f(p), static_cast<float>(g.influence_radius_m), obstacle_mask, sink);
+  Vec3 u_rep = Vec3::Zero();
+  for (int k = 0; k < 3; ++k) {
+    const LocalSurface surf = surface_from_sums(sink.shell[k], p);  // implicit surface per region
+    if (!surf.valid) continue;
+    if (!approaching(surf.en, v)) continue;  // paper 001: d_i . v >= 0 gives no repulsion
+    // paper 001 eq. (12): sigmoid of the region's iso value; its gradient as the force
+    u_rep += g.pff_region_weights[static_cast<std::size_t>(k)] * sigmoid_repulsion(implicit_value(surf, p), surf.en, g.gamma_per_m);
+  }
+  return u_rep;
+}
+
+// ---------------------------------------------------------------------------------------------
+
+ConstraintModel::ConstraintModel(const HapticsSettings& settings, const std::string& where) : settings_(settings) {
+  validate(settings_, where);
+  const auto& m = settings_.guidance.method;
+  guidance_ = m == "pff" ? GuidanceMethod::kPff : m == "none" ? GuidanceMethod::kNone : GuidanceMethod::kLaff;
+  index_ = cloud::make_spatial_index(cloud::parse_backend(settings_.index.backend, where + ": index.backend"),
+                                     settings_.index.cell_size_m, settings_.index.octree_resolution_m);
+}
+
+int ConstraintModel::obstacle_count() const {
+  int n = 0;
+  for (int s = 0; s < kMaxSlots; ++s) n += obstacle_mask_ >> s & 1u;
+  return n;
+}
+
+void ConstraintModel::update_cloud(const cloud::PointCloud& c, const std::vector<cloud::Cluster>& clusters) {
+  std::vector<std::int32_t> targets = target_labels_;
+  const cloud::Cluster* target_cluster = nullptr;
+  for (const auto& cl : clusters)
+    if (cl.is_target) {
+      targets.push_back(cl.label);
+      if (!target_cluster) target_cluster = &cl;
+    }
+  slot_.resize(c.size());
+  forbidden_mask_ = 0;
+  obstacle_mask_ = 0;
+  if (!c.has_labels()) {
+    std::fill(slot_.begin(), slot_.end(), 0);
+    forbidden_mask_ = obstacle_mask_ = 1u;
+  } else {
+    // kLabelNone -> slot 0; other labels -> 1..31 in ascending order (the rest share 31).
+    std::map<std::int32_t, int> slot_of;
+    for (std::size_t i = 0; i < c.size(); ++i) slot_of.emplace(c.label[i], 0);
+    int next = 1;
+    for (auto& [label, s] : slot_of) s = label == cloud::kLabelNone ? 0 : std::min(next++, kMaxSlots - 1);
+    for (std::size_t i = 0; i < c.size(); ++i) slot_[i] = static_cast<std::uint8_t>(slot_of[c.label[i]]);
+    for (const auto& [label, s] : slot_of) {
+      const bool is_target = std::find(targets.begin(), targets.end(), label) != targets.end();
+      if (!is_target || settings_.regional.target_forbidden) forbidden_mask_ |= 1u << s;
+      if (label != cloud::kLabelNone && !is_target) obstacle_mask_ |= 1u << s;
+    }
+    if (!target_fixed_ && !targets.empty()) {
+      // Attractive pole: the target cluster's centroid (paper 000 eq. 14's P_pole).
+      if (target_cluster && target_cluster->points > 0) {
+        target_m_ = target_cluster->centroid_m;
+      } else {
+        Vec3 sum = Vec3::Zero();
+        std::size_t n = 0;
+        for (std::size_t i = 0; i < c.size(); ++i)
+          if (std::find(targets.begin(), targets.end(), c.label[i]) != targets.end() && c.p_m[i].allFinite()) {
+            sum += c.p_m[i].cast<double>();
+            ++n;
+          }
+        if (n) target_m_ = sum / static_cast<double>(n);
+      }
+      has_target_ = true;
+    }
+  }
+  stats_ = index_->build(c.p_m, slot_);
+}
+
+void tick(const ConstraintModel& model, ConstraintState& st, const Vec3& hip_in, TickOutput& out) {
+  const HapticsSettings& S = model.settings();
+  const RegionalSettings& R = S.regional;
+  const SpatialIndex& index = model.index();
+  const double dt = S.tick_s;
+  const double rc = R.tool_radius_m + R.clearance_m;          // contact radius around the proxy
+  const double rk = R.tool_radius_m + R.detection_radius_m;   // implicit-surface kernel radius
+  const std::uint32_t forbidden = model.forbidden_mask();
+
+  Vec3 hip = hip_in;
+  if (!hip.allFinite()) {
+    ++st.bad_input;
+    hip = st.started ? st.prev_hip_m : Vec3::Zero();
+  }
+  if (!st.started) {
+    st.started = true;
+    st.proxy_m = st.prev_proxy_m = st.prev_hip_m = hip;
+  }
+  const Vec3 v_hip = (hip - st.prev_hip_m) / dt;
+  Vec3 p = st.proxy_m;
+  bool contact = false;
+  Vec3 n_contact = st.contact_normal;
+
+  // 1) Live clouds: a surface that moved into the resting tool pushes the proxy out along the
+  //    implicit-surface normal (eq. 18 direction), by the exact amount that frees the sphere.
+  for (int it = 0; it < 3; ++it) {
+    SurfaceSink sink(p, rk);
+    index.radius_query(to_f(p), static_cast<float>(rk), forbidden, sink);
+    if (!(sink.min_d2 < rc * rc)) break;
+    const LocalSurface surf = surface_from_sums(sink.combined(forbidden), p);
+    const Vec3 n = surf.valid ? surf.en : st.contact_normal;
+    PushSink push(p, n, rc);
+    index.radius_query(to_f(p), static_cast<float>(rc), forbidden, push);
+    if (push.inside == 0) break;
+    p += (push.push + kEps_m) * n;
+    n_contact = n;
+    contact = true;
+    if (it == 0) ++st.depenetrations;
+  }
+
+  // 2) God-object sweep towards the HIP; on contact, slide: the goal becomes the HIP projected
+  //    onto the contact's constraint planes (the isosurface at offset rc of the local implicit
+  //    surface, eq. 18, when its normal agrees with the contact; else the contact's tangent plane).
+  Plane planes[3];
+  int n_planes = 0;
+  Vec3 goal = hip;
+  int iters = 0;
+  for (; iters < R.max_slide_iterations; ++iters) {
+    const Vec3 d = goal - p;
+    const double L = d.norm();
+    if (!(L > 1e-9)) break;
+    Vec3 q_hit;
+    const double t = sweep_sphere(index, forbidden, p, d, rc, &q_hit);
+    if (t > 1.0) {
+      p = goal;
+      break;
+    }
+    contact = true;
+    const bool stalled = t * L < 1e-5;  // no progress: the last plane was not a true constraint
+    p += (std::max(0.0, t * L - kEps_m) / L) * d;
+    const Vec3 n_exact = (p - q_hit).normalized();
+    const LocalSurface surf = surface_at(index, forbidden, p, rk);
+    Plane pl;
+    // The implicit normal is smooth on a face; at an edge or in a concave corner it blends
+    // several faces and is not a constraint, so it is used only when it agrees with the contact.
+    // After a stall the exact contact normal is used: it is the true constraint of that point.
+    if (!stalled && surf.valid && surf.en.dot(n_exact) > kSmoothNormalCos) {
+      pl = {surf.en, surf.en.dot(surf.ep_m) + rc + R.slide_lift_m};
+    } else {
+      pl = {n_exact, n_exact.dot(p) + R.slide_lift_m};
+    }
+    n_contact = pl.n;
+    // A plane like one already held replaces it; a fourth means a corner: stop here.
+    int slot = n_planes;
+    for (int k = 0; k < n_planes; ++k)
+      if (planes[k].n.dot(pl.n) > 0.995) slot = k;
+    if (slot == 3) break;
+    planes[slot] = pl;
+    if (slot == n_planes) ++n_planes;
+    Vec3 g;
+    if (!project_to_planes(hip, planes, n_planes, &g)) break;
+    goal = g;
+  }
+  if (contact) ++st.contact_ticks;
+
+  // 3) Guidance at the proxy (the virtual robot's end effector), with the REE velocity.
+  const Vec3 v_ree = (p - st.prev_proxy_m) / dt;
+  const GuidanceSettings& G = S.guidance;
+  Vec3 u_rep = Vec3::Zero(), u_att = Vec3::Zero();
+  int predictions = 0;
+  if (model.guidance() == GuidanceMethod::kLaff) {
+    u_rep = laff_repulsion(index, model.obstacle_mask(), G, p, v_ree, &predictions);
+  } else if (model.guidance() == GuidanceMethod::kPff) {
+    u_rep = pff_repulsion(index, model.obstacle_mask(), G, p, v_ree);
+  }
+  if (model.guidance() != GuidanceMethod::kNone && model.has_target()) u_att = attraction(model.target_m(), p, G.lambda_per_m2);
+
+  out.proxy_m = p;
+  out.in_contact = contact;
+  out.slide_iterations = iters;
+  out.predictions = predictions;
+  out.f_regional_N = contact ? regional_force(p, hip, v_hip, n_contact, R.stiffness_N_per_m, R.damping_N_s_per_m) : Vec3::Zero();
+  out.f_repulsive_N = G.gain_N_m * u_rep;
+  out.f_attractive_N = G.gain_N_m * u_att;
+  const Vec3 f_guidance = guidance_force(G.gain_N_m, u_rep, u_att);  // eq. (16)
+  out.f_device_N = device_output(S.device, st.device, out.f_regional_N, f_guidance, dt);
+
+  st.prev_proxy_m = st.proxy_m = p;
+  st.prev_hip_m = hip;
+  st.contact_normal = n_contact;
+  ++st.ticks;
+}
+
+}  // namespace pcavr::haptics

@@ -1,0 +1,108 @@
+#pragma once
+// The constraint engine: an immutable per-frame model (the indexed cloud, slot roles, target,
+// parameters) and a small per-tick state (proxy, filters, counters). tick() runs the regional
+// constraint (non-tunnelling proxy, paper 000 eq. 17-18 / paper 001 eq. 8-9), the guidance
+// constraint (LAFF, paper 000 eq. 8-16, or the robot-centred PFF, paper 001 eq. 10-13) and the
+// device output stage, without heap allocation and without throwing.
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "cloud/point_cloud.hpp"
+#include "cloud/spatial_index.hpp"
+#include "core/math.hpp"
+#include "haptics/device.hpp"
+#include "haptics/implicit_surface.hpp"
+#include "haptics/settings.hpp"
+
+namespace pcavr::haptics {
+
+enum class GuidanceMethod { kLaff, kPff, kNone };
+
+// One frame's cloud made ready for ticks. Labels map to index slots: kLabelNone (table,
+// background) is forbidden but no obstacle for guidance; every other label is one obstacle
+// cluster (labels beyond the 31st share the last slot); target clusters are no obstacle and are
+// forbidden only when regional.target_forbidden. A cloud without labels is one obstacle.
+class ConstraintModel {
+ public:
+  // Validates settings (InputError naming `where`) and creates the index back-end.
+  explicit ConstraintModel(const HapticsSettings& settings, const std::string& where = "haptics settings");
+
+  // Re-indexes for a new cloud (outside the tick; reuses buffers). Clusters marked is_target
+  // give the attractive pole (their centroid) unless set_target() fixed one.
+  void update_cloud(const cloud::PointCloud& cloud, const std::vector<cloud::Cluster>& clusters = {});
+  // Target labels for clouds whose clusters are not known (e.g. a labelled PCD).
+  void set_target_labels(const std::vector<std::int32_t>& labels) { target_labels_ = labels; }
+  void set_target(const Vec3& p_pole_m) {
+    target_m_ = p_pole_m;
+    has_target_ = true;
+    target_fixed_ = true;
+  }
+
+  const HapticsSettings& settings() const { return settings_; }
+  const cloud::SpatialIndex& index() const { return *index_; }
+  GuidanceMethod guidance() const { return guidance_; }
+  std::uint32_t forbidden_mask() const { return forbidden_mask_; }
+  std::uint32_t obstacle_mask() const { return obstacle_mask_; }
+  bool has_target() const { return has_target_; }
+  const Vec3& target_m() const { return target_m_; }
+  const cloud::IndexBuildStats& build_stats() const { return stats_; }
+  int obstacle_count() const;
+
+ private:
+  HapticsSettings settings_;
+  GuidanceMethod guidance_ = GuidanceMethod::kLaff;
+  std::unique_ptr<cloud::SpatialIndex> index_;
+  std::vector<std::uint8_t> slot_;          // scratch: slot per point
+  std::vector<std::int32_t> target_labels_;
+  std::uint32_t forbidden_mask_ = 1u, obstacle_mask_ = 1u;
+  bool has_target_ = false, target_fixed_ = false;
+  Vec3 target_m_ = Vec3::Zero();
+  cloud::IndexBuildStats stats_;
+};
+
+struct ConstraintState {
+  bool started = false;
+  Vec3 proxy_m = Vec3::Zero();       // tool centre (REE), cloud frame
+  Vec3 prev_proxy_m = Vec3::Zero();
+  Vec3 prev_hip_m = Vec3::Zero();
+  Vec3 contact_normal = Vec3::UnitZ();
+  DeviceState device;
+  std::uint64_t ticks = 0;
+  std::uint64_t contact_ticks = 0;
+  std::uint64_t depenetrations = 0;  // ticks the cloud moved into the resting tool
+  std::uint64_t bad_input = 0;       // ticks with a non-finite HIP (held the last proxy)
+};
+
+struct TickOutput {
+  Vec3 proxy_m = Vec3::Zero();
+  Vec3 f_regional_N = Vec3::Zero();    // eq. (17), undelayed
+  Vec3 f_attractive_N = Vec3::Zero();  // A_F U'_att
+  Vec3 f_repulsive_N = Vec3::Zero();   // A_F U'_rep
+  Vec3 f_device_N = Vec3::Zero();      // what the device is commanded (smoothed guidance, clamped)
+  bool in_contact = false;
+  int slide_iterations = 0;
+  int predictions = 0;                 // LAFF predicted points that found a surface
+};
+
+// One haptic tick (period settings.tick_s). Never allocates, never throws.
+void tick(const ConstraintModel& model, ConstraintState& state, const Vec3& hip_m, TickOutput& out);
+
+// Building blocks of tick(), exposed for tests.
+// Implicit surface of the points of `slot_mask` within radius_m of q (eq. 3-7).
+LocalSurface surface_at(const cloud::SpatialIndex& index, std::uint32_t slot_mask, const Vec3& q_m, double radius_m);
+// Sphere sweep: first t in [0, 1] at which a sphere of radius r_m moving p0 -> p0 + d touches a
+// point of slot_mask; returns 2 when none. *hit_m receives that point.
+double sweep_sphere(const cloud::SpatialIndex& index, std::uint32_t slot_mask, const Vec3& p0_m, const Vec3& d_m,
+                    double r_m, Vec3* hit_m);
+// Distance from q to the nearest point of slot_mask within max_m (max_m + 1 when none).
+double nearest_distance(const cloud::SpatialIndex& index, std::uint32_t slot_mask, const Vec3& q_m, double max_m);
+// LAFF repulsion U'_rep (1/m, eq. 11-13) and the number of predicted points used.
+Vec3 laff_repulsion(const cloud::SpatialIndex& index, std::uint32_t obstacle_mask, const GuidanceSettings& g,
+                    const Vec3& p_ree_m, const Vec3& v_ree_m_per_s, int* predictions);
+// Robot-centred PFF repulsion (1/m): three concentric shells around the REE (paper 001 3.4).
+Vec3 pff_repulsion(const cloud::SpatialIndex& index, std::uint32_t obstacle_mask, const GuidanceSettings& g,
+                   const Vec3& p_ree_m, const Vec3& v_ree_m_per_s);
+
+}  // namespace pcavr::haptics

@@ -1,0 +1,26 @@
+#include "haptics/settings.hpp"
+
+#include <cmath>
+
+#include "core/error.hpp"
+#include "core/yaml.hpp"
+
+namespace pcavr::haptics {
+
+void validate(const HapticsSettings& s, const std::string& where) {
+  const auto& w = s.guidance.pff_region_weights;
+  if (w.size() != 3) throw InputError(where + ": guidance.pff_region_weights: expected 3 numbers (inner, middle, outer)");
+  for (double x : w)
+    if (!std::isfinite(x) || x < 0) throw InputError(where + ": guidance.pff_region_weights: expected finite numbers >= 0");
+  if (s.device.continuous_force_N > s.device.peak_force_N)
+    throw InputError(where + ": device.continuous_force_N must not exceed device.peak_force_N");
+}
+
+HapticsSettings load_haptics_settings(const std::string& yaml_path) {
+  HapticsSettings s;
+  config::load_into(YamlNode::load_file(yaml_path), s);
+  validate(s, yaml_path);
+  return s;
+}
+
+}  // namespace pcavr::haptics

@@ -1,0 +1,111 @@
+#pragma once
+// Constraint engine parameters (SI units; the key names carry them). config/haptics.yaml holds
+// the working default, config/haptics_paper.yaml the papers' literal values. The defaults here
+// equal config/haptics.yaml.
+#include <string>
+#include <vector>
+
+#include "core/config.hpp"
+
+namespace pcavr::haptics {
+
+struct RegionalSettings {
+  double tool_radius_m = 0.010;       // the arm's spherical probe
+  double detection_radius_m = 0.010;  // R_f, measured from the tool surface: the implicit surface
+                                      // uses points within tool_radius + R_f of the proxy
+  double clearance_m = 0.001;         // RR beyond the tool surface: proxy held at tool_radius + RR
+  double stiffness_N_per_m = 800.0;   // K of eq. (17)
+  double damping_N_s_per_m = 2.0;     // B of eq. (17)
+  bool target_forbidden = true;       // target points are forbidden too (paper 000); false: paper 001
+  int max_slide_iterations = 4;       // god-object sweep + slide steps per tick
+  double slide_lift_m = 0.0002;       // slide goal lifted above the isosurface, clears point bumps
+
+  template <class V>
+  void visit(V& v) {
+    v("tool_radius_m", tool_radius_m, "radius of the spherical tool (m)", config::Range{0.0, 0.2});
+    v("detection_radius_m", detection_radius_m, "R_f beyond the tool surface (m)", config::Range{1e-4, 0.2});
+    v("clearance_m", clearance_m, "RR: isosurface offset beyond the tool surface (m)", config::Range{0.0, 0.05});
+    v("stiffness_N_per_m", stiffness_N_per_m, "K (N/m)", config::Range{0.0, 1e5});
+    v("damping_N_s_per_m", damping_N_s_per_m, "B (N s/m)", config::Range{0.0, 1e3});
+    v("target_forbidden", target_forbidden, "target points are a forbidden region");
+    v("max_slide_iterations", max_slide_iterations, "sweep/slide steps per tick", config::Range{1, 16});
+    v("slide_lift_m", slide_lift_m, "slide goal lift above the isosurface (m)", config::Range{0.0, 0.005});
+  }
+};
+
+struct GuidanceSettings {
+  std::string method = "laff";          // laff (paper 000), pff (paper 001), none
+  double influence_radius_m = 0.05;     // R_l
+  int prediction_steps = 5;             // N_max
+  double gamma_per_m = 100.0;           // sigmoid steepness: force decays over ~1/gamma = 1 cm
+  double lambda_per_m2 = 30.0;          // attraction gain
+  double gain_N_m = 0.04;               // A_F: peak repulsion A_F*gamma/4 = 1 N at iso = 0
+  std::vector<double> pff_region_weights = {1.0 / 3, 1.0 / 3, 1.0 / 3};  // inner, middle, outer shell
+
+  template <class V>
+  void visit(V& v) {
+    v("method", method, "guidance: laff, pff or none", config::Choices{{"laff", "pff", "none"}});
+    v("influence_radius_m", influence_radius_m, "R_l (m)", config::Range{1e-3, 0.5});
+    v("prediction_steps", prediction_steps, "N_max", config::Range{0, 20});
+    v("gamma_per_m", gamma_per_m, "sigmoid steepness gamma (1/m)", config::Range{1e-3, 1e5});
+    v("lambda_per_m2", lambda_per_m2, "attraction gain lambda (1/m^2)", config::Range{0.0, 1e5});
+    v("gain_N_m", gain_N_m, "A_F (N m)", config::Range{0.0, 100.0});
+    v("pff_region_weights", pff_region_weights, "PFF weights of the inner, middle, outer shell");
+  }
+};
+
+struct DeviceSettings {
+  double peak_force_N = 3.3;                 // Geomagic Touch
+  double continuous_force_N = 0.88;          // Geomagic Touch
+  double continuous_time_constant_s = 1.0;   // averaging window of the continuous limit
+  bool smoothing = true;                     // low-pass + rate-limit the guidance force only
+  double guidance_time_constant_s = 0.02;
+  double guidance_rate_limit_N_per_s = 40.0;
+
+  template <class V>
+  void visit(V& v) {
+    v("peak_force_N", peak_force_N, "device peak force (N)", config::Range{0.0, 100.0});
+    v("continuous_force_N", continuous_force_N, "device continuous force (N)", config::Range{0.0, 100.0});
+    v("continuous_time_constant_s", continuous_time_constant_s, "continuous-force averaging (s)", config::Range{1e-3, 100.0});
+    v("smoothing", smoothing, "smooth the guidance force (not the regional constraint)");
+    v("guidance_time_constant_s", guidance_time_constant_s, "guidance low-pass time constant (s)", config::Range{0.0, 1.0});
+    v("guidance_rate_limit_N_per_s", guidance_rate_limit_N_per_s, "guidance rate limit (N/s)", config::Range{0.0, 1e6});
+  }
+};
+
+struct IndexSettings {
+  std::string backend = "pcavr";
+  double cell_size_m = 0.02;
+  double octree_resolution_m = 0.02;
+
+  template <class V>
+  void visit(V& v) {
+    v("backend", backend, "spatial index back-end", config::Choices{{"pcavr", "pcl_kdtree", "pcl_octree"}});
+    v("cell_size_m", cell_size_m, "voxel hash grid cell edge (m)", config::Range{1e-3, 1.0});
+    v("octree_resolution_m", octree_resolution_m, "PCL octree leaf edge (m)", config::Range{1e-3, 1.0});
+  }
+};
+
+struct HapticsSettings {
+  double tick_s = 0.001;  // haptic loop period
+  RegionalSettings regional;
+  GuidanceSettings guidance;
+  DeviceSettings device;
+  IndexSettings index;
+
+  template <class V>
+  void visit(V& v) {
+    v("tick_s", tick_s, "haptic tick (s)", config::Range{1e-5, 0.1});
+    v("regional", regional, "regional constraint (forbidden region)");
+    v("guidance", guidance, "guidance constraint");
+    v("device", device, "haptic device output");
+    v("index", index, "spatial index");
+  }
+};
+
+// Loads and checks (cross-field rules too); InputError names the file and key.
+HapticsSettings load_haptics_settings(const std::string& yaml_path);
+// Cross-field checks of settings from any source; `where` names the source in messages.
+void validate(const HapticsSettings& s, const std::string& where);
+
+}  // namespace pcavr::haptics
