@@ -48,6 +48,7 @@ void ArmController::reset(const World& world) {
   qd_ref_ = VecX::Zero(kArmDof);
   reference_kinematics();
   target_p_base_m_ = reference_tcp_m();
+  target_v_base_m_per_s_ = Vec3::Zero();
   target_q_base_.reset();
 }
 
@@ -92,7 +93,7 @@ void ArmController::update(World& world) {
       jac_full_(r, i) = jacp_[static_cast<std::size_t>(r * m_->nv + arm_.dof_adr[i])];
       jac_full_(r + 3, i) = jacr_[static_cast<std::size_t>(r * m_->nv + arm_.dof_adr[i])];
     }
-  Vec3 v = s_.kp_task_per_s * (target_p_base_m_ - reference_tcp_m());
+  Vec3 v = target_v_base_m_per_s_ + s_.kp_task_per_s * (target_p_base_m_ - reference_tcp_m());
   if (v.norm() > s_.max_tool_speed_m_per_s) v *= s_.max_tool_speed_m_per_s / v.norm();
 
   Vec7 q_post, q_ref7 = q_ref_;

@@ -74,6 +74,9 @@ class ArmController {
     target_q_base_ = q_base;
   }
   void clear_orientation_target() { target_q_base_.reset(); }
+  // Velocity feed-forward (base frame, m/s): the target's own velocity, so that a moving target
+  // (the haptic proxy) is followed without the lag of the position gain alone. Zero by default.
+  void set_target_velocity(const Vec3& v_base_m_per_s) { target_v_base_m_per_s_ = v_base_m_per_s; }
 
   // Advances the reference by one timestep and writes the arm's actuator controls. Call between
   // World::begin_step() and World::end_step().
@@ -97,6 +100,7 @@ class ArmController {
   mjData* ref_ = nullptr;  // scratch data for the reference's kinematics and Jacobian
   VecX q_ref_, qd_ref_;
   Vec3 target_p_base_m_ = Vec3::Zero();
+  Vec3 target_v_base_m_per_s_ = Vec3::Zero();
   std::optional<Quat> target_q_base_;
   long saturated_ = 0;
   // Scratch, sized once: no allocation in update().

@@ -1,5 +1,6 @@
 #include "teleop/expect.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -60,11 +61,12 @@ std::vector<CheckLine> check_expectations(const std::string& expect_yaml, const 
       std::string bound;
       for (const auto& b : spec.keys()) {
         const double x = spec.at(b).as_double();
+        const double slack = 1e-9 * std::max(1.0, std::abs(x));  // rounding of clamped values
         if (b == "max") {
-          ok = ok && v <= x;
+          ok = ok && v <= x + slack;
           bound += (bound.empty() ? "" : ", ") + std::string("<= ") + fmt(x);
         } else if (b == "min") {
-          ok = ok && v >= x;
+          ok = ok && v >= x - slack;
           bound += (bound.empty() ? "" : ", ") + std::string(">= ") + fmt(x);
         } else {
           spec.at(b).fail("unknown bound '" + b + "' (expected min or max)");

@@ -1,5 +1,8 @@
 #include "teleop/loop.hpp"
 
+#include "teleop/path_follower.hpp"
+
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <memory>
@@ -142,6 +145,7 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
   Vec3 f_cmd_device = Vec3::Zero(), proxy = res.start_m, prev_ree = res.start_m, prev_guidance = Vec3::Zero();
   double jitter_sq = 0;
   const int target_body = world.body_id(sc.task.target);
+  PathFollower follower(res.start_m, arm.controller.max_tool_speed_m_per_s, sc.slave_max_lag_m);
   const auto wall0 = std::chrono::steady_clock::now();
   long k = 0;
   for (; k < n; ++k) {
@@ -166,9 +170,13 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
     proxy = out.proxy_m;
     f_cmd_device = map.to_device(out.f_device_N);
 
-    ctl.set_target(proxy, q_tool);
     world.begin_step();
     const Vec3 ree = world.tcp_position_m();
+    follower.push(proxy);
+    Vec3 v_follow;
+    // The lag is judged on the controller's reference, which is what joint limits slow down.
+    ctl.set_target(follower.advance(ctl.reference_tcp_m(), dt, &v_follow), q_tool);
+    ctl.set_target_velocity(v_follow);
     ctl.update(world);
     world.end_step();
     contacts.update(world);
@@ -180,6 +188,7 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
     virt.update(t, (proxy - res.goal_m).norm());
     auto& mt = res.metrics;
     mt.path_length_m += (ree - prev_ree).norm();
+    mt.max_tracking_error_m = std::max(mt.max_tracking_error_m, (ree - proxy).norm());
     prev_ree = ree;
     mt.max_force_N = std::max(mt.max_force_N, out.f_device_N.norm());
     const Vec3 guidance = out.f_device_N - out.f_regional_N;
@@ -222,11 +231,18 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
   mt.proxy_time_to_target_s = virt.reached_s;
   mt.guidance_jitter_N = k > 1 ? std::sqrt(jitter_sq / static_cast<double>(k - 1)) : 0.0;
   mt.final_distance_m = (world.tcp_position_m() - res.goal_m).norm();
+  // The papers' constraints protect the tool (the REE); contacts of the other links are
+  // reported apart.
   for (const auto& e : contacts.events()) {
     if (e.env_body == sc.task.target) continue;
     res.events.push_back(e);
-    ++mt.collisions;
-    mt.max_penetration_m = std::max(mt.max_penetration_m, e.peak_penetration_m);
+    const bool tool = std::find(e.arm_bodies.begin(), e.arm_bodies.end(), "tool_link") != e.arm_bodies.end();
+    const bool other = std::any_of(e.arm_bodies.begin(), e.arm_bodies.end(), [](const std::string& b) { return b != "tool_link"; });
+    if (tool) {
+      ++mt.collisions;
+      mt.max_penetration_m = std::max(mt.max_penetration_m, e.peak_penetration_m);
+    }
+    if (other) ++mt.link_collisions;
   }
   if (const auto* sim_op = dynamic_cast<const op::SimulatedOperator*>(oper.get())) {
     mt.submovements = sim_op->submovements();

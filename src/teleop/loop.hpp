@@ -27,10 +27,12 @@ struct RunMetrics {
   bool reached = false;
   double time_to_target_s = -1;     // slave tool centre within tolerance of the goal (start of the dwell)
   double proxy_time_to_target_s = -1;  // the same for the proxy (the virtual robot the operator sees)
-  int collisions = 0;               // collision events, the task's own target excluded
+  int collisions = 0;               // collision events of the tool (probe), the task's target excluded
   double max_penetration_m = 0;     // deepest MuJoCo penetration in those events
+  int link_collisions = 0;          // collision events of the other arm links (wrist, sensor, ...)
   double max_force_N = 0;           // largest device force commanded
   double path_length_m = 0;         // slave tool centre
+  double max_tracking_error_m = 0;  // slave tool centre to the proxy it follows
   double guidance_jitter_N = 0;     // rms per-tick change of the rendered guidance force
   long missed_deadlines = 0;        // --realtime: ticks that finished after their wall-clock deadline
   double duration_s = 0;            // simulated time run

@@ -53,9 +53,11 @@ std::map<std::string, double> metric_values(const RunMetrics& m) {
           {"time_to_target_s", m.time_to_target_s},
           {"proxy_time_to_target_s", m.proxy_time_to_target_s},
           {"collisions", static_cast<double>(m.collisions)},
+          {"link_collisions", static_cast<double>(m.link_collisions)},
           {"max_penetration_m", m.max_penetration_m},
           {"max_force_N", m.max_force_N},
           {"path_length_m", m.path_length_m},
+          {"max_tracking_error_m", m.max_tracking_error_m},
           {"guidance_jitter_N", m.guidance_jitter_N},
           {"missed_deadlines", static_cast<double>(m.missed_deadlines)},
           {"final_distance_m", m.final_distance_m},
@@ -78,9 +80,11 @@ Json metrics_json(const Scenario& sc, const RunResult& r) {
   j["time_to_target_s"] = m.reached ? Json(m.time_to_target_s) : Json();
   j["proxy_time_to_target_s"] = m.proxy_time_to_target_s >= 0 ? Json(m.proxy_time_to_target_s) : Json();
   j["collisions"] = m.collisions;
+  j["link_collisions"] = m.link_collisions;
   j["max_penetration_m"] = m.max_penetration_m;
   j["max_force_N"] = m.max_force_N;
   j["path_length_m"] = m.path_length_m;
+  j["max_tracking_error_m"] = m.max_tracking_error_m;
   j["guidance_jitter_N"] = m.guidance_jitter_N;
   j["missed_deadlines"] = m.missed_deadlines;
   j["final_distance_m"] = m.final_distance_m;
@@ -95,6 +99,9 @@ Json metrics_json(const Scenario& sc, const RunResult& r) {
   for (const auto& e : r.events) {
     Json ev = Json::object();
     ev["body"] = e.env_body;
+    Json links = Json::array();
+    for (const auto& l : e.arm_bodies) links.push_back(l);
+    ev["arm_links"] = links;
     ev["start_s"] = e.start_s;
     ev["duration_s"] = e.duration_s();
     ev["peak_penetration_m"] = e.peak_penetration_m;
@@ -125,8 +132,9 @@ std::string summary_paragraph(const Scenario& sc, const RunResult& r) {
   } else {
     o << "Moved for " << m.duration_s << " s; ";
   }
-  o << m.collisions << " collision" << (m.collisions == 1 ? "" : "s");
+  o << m.collisions << " tool collision" << (m.collisions == 1 ? "" : "s");
   if (m.collisions) o << " (deepest " << 1000 * m.max_penetration_m << " mm)";
+  if (m.link_collisions) o << " and " << m.link_collisions << " of other arm links";
   o << ", path " << m.path_length_m << " m, peak device force " << m.max_force_N << " N, guidance jitter "
     << 1000 * m.guidance_jitter_N << " mN/tick";
   if (sc.operator_.kind == "simulated") o << ", " << m.submovements << " submovements";

@@ -89,6 +89,7 @@ struct Scenario {
   double duration_s = 20.0;
   int seed = 1;
   bool stop_when_done = true;            // end the run once the task is reached and dwelt
+  double slave_max_lag_m = 0.002;        // the slave's path target waits while the arm is further behind
   std::string expect_yaml;               // the expect: block, kept as YAML text for `check`
 
   template <class V>
@@ -105,6 +106,7 @@ struct Scenario {
     v("duration_s", duration_s, "duration limit (s)", Range{0.001, 3600.0});
     v("seed", seed, "seed of every random source", Range{0, 2147483647});
     v("stop_when_done", stop_when_done, "stop once the task is done");
+    v("slave_max_lag_m", slave_max_lag_m, "slave path-following lag bound (m)", Range{1e-4, 1.0});
   }
 };
 

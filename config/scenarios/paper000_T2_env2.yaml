@@ -1,0 +1,32 @@
+# Paper 000, Task II: from the start S to target T2 (between the red and blue obstacles), Environment II: regional
+# constraints on the whole cloud plus LAFF guidance. A simulated experienced operator on a
+# Geomagic Touch.
+scene: scenes/workcell.xml
+arm: config/arm_fast.yaml
+device: geomagic_touch
+operator:
+  kind: simulated
+  profile: experienced
+task:
+  kind: reach
+  start: S
+  target: target_T2
+  tolerance_m: 0.02
+  dwell_s: 0.3
+environment: II
+constraints:
+  preset: config/haptics.yaml
+  method: laff
+  params:
+    regional:
+      stiffness_N_per_m: 200.0  # robot-space N/m: the stylus feels K x mapping gain = 1000 N/m
+      clearance_m: 0.003        # RR: room for the slave arm's tracking error
+cloud:
+  source: scene
+duration_s: 20
+seed: 1
+expect:
+  reached: true
+  collisions: {max: 0}
+  time_to_target_s: {max: 8.0}
+  max_force_N: {max: 3.3}

@@ -1,0 +1,46 @@
+#include "teleop/path_follower.hpp"
+
+#include <algorithm>
+
+namespace pcavr::teleop {
+
+PathFollower::PathFollower(const Vec3& start_m, double max_speed, double max_lag, double min_spacing, std::size_t capacity)
+    : max_speed_(max_speed), max_lag_(max_lag), min_spacing_(min_spacing), ring_(capacity), target_(start_m),
+      last_pushed_(start_m) {}
+
+void PathFollower::push(const Vec3& p) {
+  if ((p - last_pushed_).norm() < min_spacing_) return;
+  if (count_ == ring_.size()) {
+    // Full (the arm is far behind a long route): merge into the newest point rather than drop
+    // the route's shape at the front.
+    ring_[(head_ + count_ - 1) % ring_.size()] = p;
+  } else {
+    ring_[(head_ + count_) % ring_.size()] = p;
+    ++count_;
+  }
+  last_pushed_ = p;
+}
+
+Vec3 PathFollower::advance(const Vec3& ree, double dt, Vec3* velocity) {
+  const Vec3 before = target_;
+  // Full speed while the arm is close, slowing linearly to a stop at max_lag behind.
+  const double lag = (ree - target_).norm();
+  double budget = max_speed_ * dt * std::clamp(1.0 - lag / max_lag_, 0.0, 1.0);
+  while (budget > 0 && count_ > 0) {
+    const Vec3& next = at(0);
+    const double d = (next - target_).norm();
+    if (d <= budget) {
+      target_ = next;
+      budget -= d;
+      head_ = (head_ + 1) % ring_.size();
+      --count_;
+    } else {
+      target_ += (budget / d) * (next - target_);
+      budget = 0;
+    }
+  }
+  *velocity = (target_ - before) / dt;
+  return target_;
+}
+
+}  // namespace pcavr::teleop
