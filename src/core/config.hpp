@@ -9,6 +9,7 @@
 //
 // and the same list loads YAML (unknown keys and out-of-range values are errors naming the file,
 // line and key), prints defaults and goes into a run's metadata.
+#include <algorithm>
 #include <initializer_list>
 #include <string>
 #include <string_view>
@@ -63,11 +64,13 @@ class Loader {
     check_choice(node_.at(key), field, choices);
   }
 
+  // Keys handled elsewhere (not by a field): not reported as unknown.
+  void ignore(const char* key) { seen_.emplace_back(key); }
   void finish() const;
 
  private:
   bool present(const char* key) {
-    seen_.emplace_back(key);
+    if (std::find(seen_.begin(), seen_.end(), key) == seen_.end()) seen_.emplace_back(key);
     return node_.has(key);
   }
   template <class T>
@@ -117,8 +120,9 @@ void Loader::read(const YamlNode& n, T& field) {
 
 // Loads `settings` from a YAML mapping, keeping defaults for absent keys.
 template <class S>
-void load_into(const YamlNode& node, S& settings) {
+void load_into(const YamlNode& node, S& settings, std::initializer_list<const char*> handled_elsewhere = {}) {
   Loader loader(node);
+  for (const char* k : handled_elsewhere) loader.ignore(k);
   settings.visit(loader);
   loader.finish();
 }

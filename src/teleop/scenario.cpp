@@ -26,7 +26,8 @@ YAML::Node merged(const YAML::Node& base, const YAML::Node& over) {
 Scenario load_scenario(const std::string& path, const std::vector<std::string>& overrides) {
   YamlNode doc = YamlNode::load_file(path);
   if (!doc.is_map()) doc.fail("expected a scenario mapping");
-  YAML::Node root = YAML::Clone(doc.raw());
+  // Overrides edit the parsed tree in place (a clone would lose the line numbers).
+  YAML::Node root = doc.raw();
   for (const auto& o : overrides) apply_override(root, o);
   const YamlNode node(root, path, "");
 
@@ -34,8 +35,7 @@ Scenario load_scenario(const std::string& path, const std::vector<std::string>& 
   sc.file = path;
   sc.name = std::filesystem::path(path).stem().string();
 
-  // The two blocks that are not plain settings are taken out before the field list reads the rest.
-  YAML::Node plain = YAML::Clone(root);
+  // The two blocks that are not plain settings are read here; the field list reads the rest.
   YAML::Node params;
   if (node.has("constraints")) {
     const YamlNode c = node.at("constraints");
@@ -46,7 +46,6 @@ Scenario load_scenario(const std::string& path, const std::vector<std::string>& 
       else if (key == "params") params = c.at(key).raw();
       else c.at(key).fail("unknown key '" + key + "' (known keys: preset, method, params)");
     }
-    plain.remove("constraints");
   }
   if (node.has("expect")) {
     const YamlNode e = node.at("expect");
@@ -54,9 +53,8 @@ Scenario load_scenario(const std::string& path, const std::vector<std::string>& 
     YAML::Emitter out;
     out << e.raw();
     sc.expect_yaml = out.c_str();
-    plain.remove("expect");
   }
-  config::load_into(YamlNode(plain, path, ""), sc);
+  config::load_into(node, sc, {"constraints", "expect"});
 
   // Constraint parameters: the preset file, with the scenario's params merged over it.
   const std::string preset = resolve_data_path(sc.constraints_preset).string();

@@ -1,0 +1,5 @@
+scene: scenes/workcell.xml
+operator:
+  kind: simulated
+task:
+  targte: target_T1

@@ -1,0 +1,2 @@
+scene: scenes/workcell.xml
+duration_s: long

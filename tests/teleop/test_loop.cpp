@@ -1,0 +1,74 @@
+#include <gtest/gtest.h>
+
+#include "teleop/loop.hpp"
+#include "teleop/outputs.hpp"
+#include "teleop/scenario.hpp"
+
+namespace pcavr::teleop {
+namespace {
+
+TEST(Loop, SameScenarioTwiceGivesIdenticalTrajectories) {
+  const Scenario sc = load_scenario("config/scenarios/paper000_T2_env2.yaml", {"duration_s=3", "operator.profile=novice"});
+  const std::string a = trajectory_csv(run_scenario(sc));
+  const std::string b = trajectory_csv(run_scenario(sc));
+  EXPECT_GT(a.size(), 1000u);
+  EXPECT_EQ(a, b);
+}
+
+TEST(Loop, OtherSeedsGiveOtherRoutes) {
+  const RunResult a = run_scenario(load_scenario("config/scenarios/paper000_T1_env2.yaml", {"seed=1"}));
+  const RunResult b = run_scenario(load_scenario("config/scenarios/paper000_T1_env2.yaml", {"seed=2"}));
+  EXPECT_NE(trajectory_csv(a), trajectory_csv(b));
+}
+
+// A scripted operator drives straight down through the red box.
+TEST(Loop, ConstraintsKeepAScriptedPlungeOutOfTheObstacleAndTheProxyOutside) {
+  const Scenario on = load_scenario("config/scenarios/scripted_through_red_env2.yaml");
+  const RunResult r = run_scenario(on);
+  EXPECT_EQ(r.metrics.collisions, 0);
+  EXPECT_EQ(r.metrics.link_collisions, 0);
+  // The proxy's tool sphere stays outside the true box (centre, half extents from the scene).
+  const Vec3 c(0.06, -0.44, -0.02), h(0.04, 0.04, 0.08);
+  double min_gap = 1e9, max_hip_depth = 0;
+  for (const auto& row : r.trajectory) {
+    const Vec3 q = (row.proxy_m - c).cwiseAbs() - h;
+    const double d = q.cwiseMax(0.0).norm() + std::min(q.maxCoeff(), 0.0);
+    min_gap = std::min(min_gap, d - on.haptics.regional.tool_radius_m);
+    const Vec3 qh = (row.hip_m - c).cwiseAbs() - h;
+    max_hip_depth = std::max(max_hip_depth, -std::min(qh.maxCoeff(), 0.0));
+  }
+  EXPECT_GE(min_gap, 0.0);
+  EXPECT_GT(max_hip_depth, 0.03);  // the HIP itself went deep into the box (0.04 m: its axis)
+  EXPECT_GT(r.metrics.max_force_N, 1.0);
+}
+
+TEST(Loop, WithoutConstraintsTheSameScriptCollides) {
+  const RunResult r = run_scenario(load_scenario("config/scenarios/scripted_through_red_env1.yaml"));
+  EXPECT_GE(r.metrics.collisions, 1);
+  EXPECT_GT(r.metrics.max_penetration_m, 0.0);
+  EXPECT_EQ(r.metrics.max_force_N, 0.0);
+}
+
+TEST(Loop, SimulatedOperatorReachesEveryTargetInBothEnvironments) {
+  for (const char* t : {"T1", "T2", "T3"})
+    for (const char* env : {"1", "2"}) {
+      const Scenario sc = load_scenario(std::string("config/scenarios/paper000_") + t + "_env" + env + ".yaml");
+      const RunResult r = run_scenario(sc, RunOptions{false, false, {}});
+      EXPECT_TRUE(r.metrics.reached) << t << " env " << env;
+      EXPECT_LT(r.metrics.time_to_target_s, sc.duration_s) << t << " env " << env;
+    }
+}
+
+TEST(Loop, TheOperatorFeelsTheGuidance) {
+  // Same operator and seed; the haptic forces of Environment II change the hand's path.
+  const RunResult env1 = run_scenario(load_scenario("config/scenarios/paper000_T2_env1.yaml"));
+  const RunResult env2 = run_scenario(load_scenario("config/scenarios/paper000_T2_env2.yaml"));
+  ASSERT_FALSE(env1.trajectory.empty());
+  double max_dev = 0;
+  for (std::size_t i = 0; i < std::min(env1.trajectory.size(), env2.trajectory.size()); ++i)
+    max_dev = std::max(max_dev, (env1.trajectory[i].hip_m - env2.trajectory[i].hip_m).norm());
+  EXPECT_GT(max_dev, 0.005);
+}
+
+}  // namespace
+}  // namespace pcavr::teleop
