@@ -1,0 +1,33 @@
+// The closed loop end to end (issue: >= 20x real time without camera updates). One iteration
+// is a whole 5 s scenario run (simulated operator, LAFF guidance, regional constraints, arm,
+// physics), set-up included. Counter x_realtime = simulated seconds per wall-clock second.
+#include <benchmark/benchmark.h>
+
+#include "core/files.hpp"
+#include "teleop/loop.hpp"
+
+namespace {
+
+using namespace pcavr;
+
+void BM_ClosedLoop(benchmark::State& state, const char* scenario) {
+  const teleop::Scenario sc = teleop::load_scenario(resolve_data_path(scenario).string(),
+                                                    {"duration_s=5", "stop_when_done=false"});
+  double simulated = 0;
+  for (auto _ : state) {
+    teleop::RunOptions opt;
+    opt.record = false;
+    const teleop::RunResult r = teleop::run_scenario(sc, opt);
+    simulated += r.metrics.duration_s;
+    benchmark::DoNotOptimize(r.metrics.path_length_m);
+  }
+  state.counters["x_realtime"] = benchmark::Counter(simulated, benchmark::Counter::kIsRate);
+}
+BENCHMARK_CAPTURE(BM_ClosedLoop, T2_env2_laff_scene_cloud, "config/scenarios/paper000_T2_env2.yaml")
+    ->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK_CAPTURE(BM_ClosedLoop, T2_env1_scene_cloud, "config/scenarios/paper000_T2_env1.yaml")
+    ->Unit(benchmark::kMillisecond)->Iterations(3);
+
+}  // namespace
+
+BENCHMARK_MAIN();
