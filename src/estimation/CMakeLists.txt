@@ -1,0 +1,3 @@
+pcavr_module(estimation
+  SOURCES affrls.cpp bsls.cpp ewrls.cpp
+  DEPS pcavr::core)
