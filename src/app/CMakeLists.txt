@@ -6,7 +6,7 @@ target_include_directories(pcavr PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_compile_definitions(pcavr PRIVATE PCAVR_VERSION="${PROJECT_VERSION}")
 # Every module library that exists is linked; modules add themselves by existing.
 set(pcavr_app_modules)
-foreach(m core sim sensor cloud haptics estimation operator teleop)
+foreach(m core sim sensor cloud haptics estimation contact operator teleop)
   if(TARGET pcavr_${m} OR EXISTS ${PROJECT_SOURCE_DIR}/src/${m}/CMakeLists.txt)
     list(APPEND pcavr_app_modules pcavr::${m})
   endif()
