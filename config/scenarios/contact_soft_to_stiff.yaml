@@ -30,7 +30,7 @@ measurement:
   touch_force_N: 0.2
   release_force_N: 0.3
 estimators:
-  rate_hz: 100
+  rate_hz: 1000               # every 1 kHz sample (lower rates decimate after the filter)
   ewrls:
     lambda: 0.98              # the lambda affRLS settles to
   bsls:

@@ -55,7 +55,15 @@ bool OnsetDetector::step(double f_N, double z_tcp_m) {
   // Walk back from the first sample of the run above the threshold to the last one below touch_N.
   long i = n_ - samples_ - 1;
   const long oldest = std::max<long>(0, n_ - kHistory);
-  while (i > oldest && f_[static_cast<int>(i % kHistory)] >= touch_N_) --i;
+  // Stop where the mean force of the `samples_` samples ending at i is below touch_N (a single
+  // sample dips below it by noise well inside the contact).
+  const auto mean_at = [&](long j) {
+    double s = 0;
+    for (int q = 0; q < samples_; ++q) s += f_[static_cast<int>((j - q) % kHistory)];
+    return s / samples_;
+  };
+  const long oldest_window = oldest + samples_;
+  while (i > oldest_window && mean_at(i) >= touch_N_) --i;
   i = std::max(i, oldest);
   z0_m_ = z_[static_cast<int>(i % kHistory)];
   return true;

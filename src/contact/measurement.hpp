@@ -66,10 +66,11 @@ class SignalConditioner {
 };
 
 // Contact onset from the force: f > onset_N for `samples` consecutive samples. The displacement
-// reference is the tool height at the last sample before that with f < touch_N (kept in a ring
-// buffer of the last kHistory samples), i.e. where the tool had just not yet touched. That
-// reference lies at most about (touch_N + b·v)/k inside the object (v: speed at touch); a linear
-// fit of f against z over the onset samples was tried and was worse (the plate accelerates there).
+// reference is the tool height at the last sample before that where the mean force over the
+// `samples` samples ending there is below touch_N (from a ring buffer of the last kHistory
+// samples), i.e. where the tool had just not yet touched. That reference lies at most about
+// (touch_N + b·v + 2σ_f)/k inside the object (v: speed at touch, σ_f: force noise). A linear fit
+// of f against z over the onset samples was tried and was worse (the plate accelerates there).
 class OnsetDetector {
  public:
   static constexpr int kHistory = 1024;

@@ -12,6 +12,7 @@
 #include "core/error.hpp"
 #include "core/files.hpp"
 #include "core/rng.hpp"
+#include "estimation/render.hpp"
 #include "sim/arm_settings.hpp"
 #include "sim/ft_sensor.hpp"
 
@@ -61,7 +62,7 @@ void compute_metrics(const ContactScenario& sc, ContactRun& run) {
       sum_sq_r += er * er;
       mm.max_error_N = std::max(mm.max_error_N, std::abs(e));
       mm.render_max_error_N = std::max(mm.render_max_error_N, std::abs(er));
-      if (std::abs(r.m[j].f_render_N * sc.render.force_scale) >= sc.render.device_max_force_N - 1e-12) ++clamped;
+      if (r.m[j].render_clamped) ++clamped;
       ++n;
     }
     if (n) {
@@ -200,10 +201,11 @@ ContactRun run_contact_scenario(const ContactScenario& sc) {
       for (int j = 0; j < kMethods; ++j) {
         prev.m[j].theta = th[j];
         prev.m[j].f_pred_N = estimation::mds_force_N(th[j], prev.phi);
-        // Master side: the rendered force m̂ẍ + b̂ẋ + k̂x on the master-side tool state, clamped to the device.
-        const double dev = std::clamp(sc.render.force_scale * estimation::mds_force_N(th[j], phi_master),
-                                      -sc.render.device_max_force_N, sc.render.device_max_force_N);
-        prev.m[j].f_render_N = dev / sc.render.force_scale;
+        // Master side: m̂ẍ + b̂ẋ + k̂x on the master-side tool state, clamped to the device. With
+        // zero delay (paper 001 section 5.3) the master-side virtual tool is where the slave's is.
+        const auto rf = estimation::render_contact_force(th[j], phi_master, sc.render.force_scale, sc.render.device_max_force_N);
+        prev.m[j].f_render_N = rf.device_N / sc.render.force_scale;
+        prev.m[j].render_clamped = rf.clamped;
       }
       prev.affrls_lambda = affrls.state().lambda;
       prev.affrls_detected = affrls.state().detected;

@@ -26,6 +26,7 @@ struct MethodSample {
   double f_pred_N = 0;    // θ̂ᵀφ on the conditioned measurement (N)
   Vec3 theta{0, 0, 0};    // [m b k]
   double f_render_N = 0;  // rendered contact force after the device clamp, in contact units (N)
+  bool render_clamped = false;
 };
 
 // One 1 kHz row (conditioned signals refer to this row's time; they are one sample behind the raw).

@@ -28,7 +28,7 @@ void ContactScenario::validate(const std::string& file) const {
 
 ContactScenario load_contact_scenario(const std::string& path, const std::vector<std::string>& overrides) {
   YamlNode doc = YamlNode::load_file(path);
-  YAML::Node root = YAML::Clone(doc.raw());
+  YAML::Node root = doc.raw();  // shares doc's nodes (keeps their line marks; YAML::Clone drops them)
   for (const auto& o : overrides) apply_override(root, o);
   if (!root.IsMap()) YamlNode(root, path, "").fail("expected a mapping (a contact scenario)");
   ContactScenario sc;

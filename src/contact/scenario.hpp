@@ -105,7 +105,7 @@ struct MeasurementSettings {
 };
 
 struct EstimatorSettings {
-  double rate_hz = 100.0;  // estimator update rate (the 1 kHz samples decimated after filtering)
+  double rate_hz = 1000.0;  // estimator update rate (Hz): 1000 = every 1 kHz sample; lower rates decimate after the filter
   estimation::EwrlsSettings ewrls;
   estimation::BslsSettings bsls;
   estimation::AffrlsSettings affrls;
