@@ -38,9 +38,15 @@ ContactCell::~ContactCell() {
 
 void ContactCell::set_plate(const PlateSettings& p) {
   mjModel* m = const_cast<mjModel*>(world_.model());  // the scenario's events edit model fields
+  const bool mass_changed = m->body_mass[plate_body_] != p.mass_kg;
   m->body_mass[plate_body_] = p.mass_kg;
   m->dof_damping[dadr_] = p.damping_Ns_per_m;
   m->jnt_stiffness[plate_joint_] = p.stiffness_N_per_m;
+  // MuJoCo 2.2.2 keeps the joint-space inertia of a body from its compile-time mass until the
+  // model's constants are recomputed (measured: qM stayed 1 kg after body_mass = 3 while gravity
+  // used 3 kg). mj_setConst recomputes them; it runs on the scratch data so the simulation state
+  // is untouched. It also resets qpos_spring, which is therefore set after it.
+  if (mass_changed) mj_setConst(m, fk_);
   const double g = -m->opt.gravity[2];
   m->qpos_spring[qadr_] = p.mass_kg * g / p.stiffness_N_per_m;
   plate_ = p;

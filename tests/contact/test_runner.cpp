@@ -81,6 +81,12 @@ TEST(ContactRun, AffrlsReconvergesAfterTheStiffnessStepFasterThanEwrls) {
   for (int m = 0; m < kMethods; ++m) EXPECT_LT(run.metrics[m].segments[1].param_rel_error[2], 0.05) << kMethodNames[m];
 }
 
+TEST(ContactRun, MassChangeEventChangesMujocoDynamicsToo) {
+  // The stiff-to-soft scenario raises m from 1 to 3 kg at 10 s: the truth must follow the model field.
+  const ContactRun run = run_contact_scenario(load_contact_scenario("config/scenarios/contact_stiff_to_soft.yaml"));
+  EXPECT_LT(run.truth_model_rms_N, 1e-9);
+}
+
 TEST(ContactRun, SameScenarioAndSeedGiveIdenticalOutputs) {
   const ContactRun again = run_contact_scenario(load_contact_scenario("config/scenarios/contact_soft_to_stiff.yaml"));
   EXPECT_EQ(estimates_csv(again), estimates_csv(shipped_run()));
