@@ -58,6 +58,8 @@ int run_estimate(const std::vector<std::string>& argv) {
     std::printf("\n");
   }
   std::printf("affRLS          %ld detected change%s\n", run.affrls_change_events, run.affrls_change_events == 1 ? "" : "s");
+  std::printf("wind-up guards  %ld updates; guard limited forgetting in %ld (EWRLS) / %ld (affRLS); BSLS held %ld solves\n",
+              run.estimator_updates, run.ewrls_guard_steps, run.affrls_guard_steps, run.bsls_held_solves);
   std::printf("wall time       %.2f s\n", run.wall_s);
 
   if (!args.flag("no-plot")) {

@@ -217,6 +217,10 @@ ContactRun run_contact_scenario(const ContactScenario& sc) {
   }
   run.truth_model_rms_N = n_model ? std::sqrt(sum_sq_model / n_model) : 0.0;
   run.affrls_change_events = affrls.state().change_events;
+  run.ewrls_guard_steps = ewrls.state().guard_steps;
+  run.affrls_guard_steps = affrls.state().rls.guard_steps;
+  run.bsls_held_solves = bsls.state().held_solves;
+  run.estimator_updates = ewrls.state().updates;
   compute_metrics(sc, run);
   run.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   return run;
@@ -235,6 +239,10 @@ Json metrics_json(const ContactScenario& sc, const ContactRun& run) {
   j["max_penetration_m"] = run.max_penetration_m;
   j["truth_model_rms_N"] = run.truth_model_rms_N;
   j["affrls_change_events"] = run.affrls_change_events;
+  j["estimator_updates"] = run.estimator_updates;
+  j["ewrls_guard_steps"] = run.ewrls_guard_steps;
+  j["affrls_guard_steps"] = run.affrls_guard_steps;
+  j["bsls_held_solves"] = run.bsls_held_solves;
   Json events = Json::array();
   for (const auto& e : sc.events) {
     Json ev = Json::object();

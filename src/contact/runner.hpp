@@ -71,6 +71,10 @@ struct ContactRun {
   double max_penetration_m = 0;
   double truth_model_rms_N = 0;   // RMS of f_true − (m ẍ + b ẋ + k x) on the true state
   long affrls_change_events = 0;
+  long ewrls_guard_steps = 0;     // updates in which EWRLS's wind-up guard limited forgetting
+  long affrls_guard_steps = 0;    // the same for affRLS's EWRLS core
+  long bsls_held_solves = 0;      // BSLS solves skipped for a near-singular window
+  long estimator_updates = 0;
   double wall_s = 0;
 };
 
