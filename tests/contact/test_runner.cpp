@@ -87,6 +87,16 @@ TEST(ContactRun, MassChangeEventChangesMujocoDynamicsToo) {
   EXPECT_LT(run.truth_model_rms_N, 1e-9);
 }
 
+TEST(ContactRun, RestingToolKeepsEstimatesFiniteWithGuardsActing) {
+  // Poor excitation on the simulated system: no multi-sine, the tool rests pressed for seconds.
+  const ContactRun run = run_contact_scenario(load_contact_scenario("config/scenarios/contact_resting_tool.yaml"));
+  EXPECT_GT(run.ewrls_guard_steps, run.estimator_updates / 4);
+  EXPECT_GT(run.affrls_guard_steps, run.estimator_updates / 4);
+  for (const Row& r : run.rows)
+    for (const auto& ms : r.m) ASSERT_TRUE(ms.theta.allFinite() && std::isfinite(ms.f_pred_N)) << r.t_s;
+  for (int m = 0; m < kMethods; ++m) EXPECT_TRUE(std::isfinite(run.metrics[m].rms_error_N));
+}
+
 TEST(ContactRun, SameScenarioAndSeedGiveIdenticalOutputs) {
   const ContactRun again = run_contact_scenario(load_contact_scenario("config/scenarios/contact_soft_to_stiff.yaml"));
   EXPECT_EQ(estimates_csv(again), estimates_csv(shipped_run()));
