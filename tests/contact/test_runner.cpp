@@ -10,9 +10,23 @@
 namespace pcavr::contact {
 namespace {
 
-// One run of the shipped scenario, shared by the tests below (about 0.3 s in Release).
+const char* kShipped = "config/scenarios/contact_soft_to_stiff.yaml";
+
+// The whole shipped scenario (14 s simulated, about 0.4 s in Release).
 const ContactRun& shipped_run() {
-  static const ContactRun run = run_contact_scenario(load_contact_scenario("config/scenarios/contact_soft_to_stiff.yaml"));
+  static const ContactRun run = run_contact_scenario(load_contact_scenario(kShipped));
+  return run;
+}
+
+// The shipped scenario with its stiffness step moved from 6 s to 4 s and cut off 0.8 s after it
+// (the damping event dropped), for the properties that do not need the whole run: keeps the
+// sanitizer build's test time short.
+ContactRun shortened_run(const char* path = kShipped, std::vector<std::string> overrides = {}) {
+  overrides.insert(overrides.begin(), {"duration_s=4.8", "events=[{t_s: 4.0, stiffness_N_per_m: 3000.0}]"});
+  return run_contact_scenario(load_contact_scenario(path, overrides));
+}
+const ContactRun& short_run() {
+  static const ContactRun run = shortened_run();
   return run;
 }
 
@@ -35,11 +49,11 @@ TEST(ContactCell, PlateRestsAtZeroForAnyMassAndStiffness) {
 
 TEST(ContactRun, MujocoContactForceObeysTheMdsModelExactly) {
   // Ground truth check: the tool-plate contact force equals m ẍ + b ẋ + k x of the plate joint.
-  EXPECT_LT(shipped_run().truth_model_rms_N, 1e-9);
+  EXPECT_LT(short_run().truth_model_rms_N, 1e-9);
 }
 
 TEST(ContactRun, ToolAndPlateMoveTogether) {
-  const ContactRun& run = shipped_run();
+  const ContactRun& run = short_run();
   EXPECT_LT(run.max_penetration_m, 3e-4);  // < 0.3 mm at up to ~36 N
   for (const Row& r : run.rows)
     if (r.in_contact && r.t_s > run.onset_s + 0.05) {
@@ -48,13 +62,13 @@ TEST(ContactRun, ToolAndPlateMoveTogether) {
 }
 
 TEST(ContactRun, OnsetDetectedSoonAfterTrueTouchAndDisplacementReferenced) {
-  const ContactRun& run = shipped_run();
+  const ContactRun& run = short_run();
   ASSERT_GE(run.true_touch_s, 0);
   EXPECT_GE(run.onset_s, run.true_touch_s);
   EXPECT_LT(run.onset_s - run.true_touch_s, 0.4);
   double max_dx = 0;
   for (const Row& r : run.rows)
-    if (r.in_contact && r.t_s < 6.0) max_dx = std::max(max_dx, std::abs(r.x_meas_m - r.x_true_m));
+    if (r.in_contact && r.t_s < 4.0) max_dx = std::max(max_dx, std::abs(r.x_meas_m - r.x_true_m));
   EXPECT_LT(max_dx, 2e-4);  // encoder-based x within 0.2 mm of the plate's true displacement
 }
 
@@ -72,7 +86,7 @@ TEST(ContactRun, EveryMethodHasFiniteForceErrorAndAffrlsHasLowestMaxErrorAfterTh
 }
 
 TEST(ContactRun, AffrlsReconvergesAfterTheStiffnessStepFasterThanEwrls) {
-  const ContactRun& run = shipped_run();
+  const ContactRun& run = short_run();
   const double aff = run.metrics[kAffrls].segments[1].convergence_s;
   const double ew = run.metrics[kEwrls].segments[1].convergence_s;
   ASSERT_GE(aff, 0.0);
@@ -82,14 +96,17 @@ TEST(ContactRun, AffrlsReconvergesAfterTheStiffnessStepFasterThanEwrls) {
 }
 
 TEST(ContactRun, MassChangeEventChangesMujocoDynamicsToo) {
-  // The stiff-to-soft scenario raises m from 1 to 3 kg at 10 s: the truth must follow the model field.
-  const ContactRun run = run_contact_scenario(load_contact_scenario("config/scenarios/contact_stiff_to_soft.yaml"));
+  // m from 1 to 3 kg in contact (stiff-to-soft scenario's mass event, moved to 2.5 s): the truth
+  // must follow the model field.
+  const ContactRun run = run_contact_scenario(load_contact_scenario(
+      "config/scenarios/contact_stiff_to_soft.yaml", {"duration_s=3.5", "events=[{t_s: 2.5, mass_kg: 3.0}]"}));
   EXPECT_LT(run.truth_model_rms_N, 1e-9);
+  ASSERT_GT(run.rows.back().theta_true[0], 2.9);
 }
 
 TEST(ContactRun, RestingToolKeepsEstimatesFiniteWithGuardsActing) {
   // Poor excitation on the simulated system: no multi-sine, the tool rests pressed for seconds.
-  const ContactRun run = run_contact_scenario(load_contact_scenario("config/scenarios/contact_resting_tool.yaml"));
+  const ContactRun run = shortened_run("config/scenarios/contact_resting_tool.yaml");
   EXPECT_GT(run.ewrls_guard_steps, run.estimator_updates / 4);
   EXPECT_GT(run.affrls_guard_steps, run.estimator_updates / 4);
   for (const Row& r : run.rows)
@@ -98,8 +115,7 @@ TEST(ContactRun, RestingToolKeepsEstimatesFiniteWithGuardsActing) {
 }
 
 TEST(ContactRun, SameScenarioAndSeedGiveIdenticalOutputs) {
-  const ContactRun again = run_contact_scenario(load_contact_scenario("config/scenarios/contact_soft_to_stiff.yaml"));
-  EXPECT_EQ(estimates_csv(again), estimates_csv(shipped_run()));
+  EXPECT_EQ(estimates_csv(shortened_run()), estimates_csv(short_run()));
 }
 
 }  // namespace

@@ -50,7 +50,7 @@ TEST(Bsls, EqualsBatchLeastSquaresOverTheLastNSamples) {
 
 TEST(Bsls, ConstantDisplacementHoldsFiniteEstimate) {
   BslsSettings s;
-  s.window = 100;
+  s.window = 20;  // short window: the 60 s run stays fast under the sanitizers
   Bsls est(s);
   test::SyntheticSource src(1000.0, 0.0, 2);
   for (int i = 0; i < 500; ++i) {
