@@ -95,7 +95,7 @@ void compute_metrics(const ContactScenario& sc, ContactRun& run) {
         }
       }
       if (cnt) seg.rms_error_N = std::sqrt(ssq / cnt);
-      seg.convergence_s = t_in;
+      seg.convergence_s = t_in < 0 ? t_in : std::round(t_in * 1e9) / 1e9;  // whole samples, without fp noise
       if (half) seg.param_rel_error = rel_sum / static_cast<double>(half);
       mm.segments.push_back(seg);
     }
