@@ -73,7 +73,7 @@ int run_estimate(const std::vector<std::string>& argv) {
 
 PCAVR_COMMAND("estimate", "identify a contact's mass-damper-spring parameters: EWRLS vs BSLS vs affRLS",
               "usage: pcavr estimate SCENARIO.yaml --out DIR [--set key.path=value]... [--no-plot]\n\n"
-              "Runs a contact scenario (config/scenarios/contact_*.yaml): the arm presses the MDS plate of\n"
+              "Runs a contact scenario (config/contact/contact_*.yaml): the arm presses the MDS plate of\n"
               "scenes/contact_cell.xml with a scripted press plus multi-sine, the scenario's events change\n"
               "m, b, k mid-run, and EWRLS, block-wise sliding LS and affRLS (paper 001 eq. 14-18) estimate\n"
               "[m b k] from the encoder displacement and the wrist F/T force. Writes in DIR:\n"

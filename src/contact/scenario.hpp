@@ -1,5 +1,5 @@
 #pragma once
-// A contact scenario (config/scenarios/contact_*.yaml): the MDS plate's parameters and their
+// A contact scenario (config/contact/contact_*.yaml): the MDS plate's parameters and their
 // abrupt changes, the scripted pressing motion, the measurement model, the three estimators and
 // the master-side rendering. Every field has a default; unknown keys and out-of-range values are
 // InputErrors naming file, line and key.

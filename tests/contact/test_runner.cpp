@@ -10,7 +10,7 @@
 namespace pcavr::contact {
 namespace {
 
-const char* kShipped = "config/scenarios/contact_soft_to_stiff.yaml";
+const char* kShipped = "config/contact/contact_soft_to_stiff.yaml";
 
 // The whole shipped scenario (14 s simulated, about 0.4 s in Release).
 const ContactRun& shipped_run() {
@@ -99,14 +99,14 @@ TEST(ContactRun, MassChangeEventChangesMujocoDynamicsToo) {
   // m from 1 to 3 kg in contact (stiff-to-soft scenario's mass event, moved to 2.5 s): the truth
   // must follow the model field.
   const ContactRun run = run_contact_scenario(load_contact_scenario(
-      "config/scenarios/contact_stiff_to_soft.yaml", {"duration_s=3.5", "events=[{t_s: 2.5, mass_kg: 3.0}]"}));
+      "config/contact/contact_stiff_to_soft.yaml", {"duration_s=3.5", "events=[{t_s: 2.5, mass_kg: 3.0}]"}));
   EXPECT_LT(run.truth_model_rms_N, 1e-9);
   ASSERT_GT(run.rows.back().theta_true[0], 2.9);
 }
 
 TEST(ContactRun, RestingToolKeepsEstimatesFiniteWithGuardsActing) {
   // Poor excitation on the simulated system: no multi-sine, the tool rests pressed for seconds.
-  const ContactRun run = shortened_run("config/scenarios/contact_resting_tool.yaml");
+  const ContactRun run = shortened_run("config/contact/contact_resting_tool.yaml");
   EXPECT_GT(run.ewrls_guard_steps, run.estimator_updates / 4);
   EXPECT_GT(run.affrls_guard_steps, run.estimator_updates / 4);
   for (const Row& r : run.rows)

@@ -10,7 +10,7 @@
 namespace pcavr::contact {
 namespace {
 
-const char* kShipped = "config/scenarios/contact_soft_to_stiff.yaml";
+const char* kShipped = "config/contact/contact_soft_to_stiff.yaml";
 
 std::string error_of(const std::vector<std::string>& overrides) {
   try {

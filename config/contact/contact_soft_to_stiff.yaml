@@ -1,7 +1,7 @@
-# Contact scenario: poor excitation. The tool presses and then rests still (no multi-sine), the
-# object stiffens 300 -> 3000 N/m at 6 s and its damping drops at 10 s: the wind-up guards act
-# (see metrics.json). Run: pcavr estimate config/scenarios/contact_resting_tool.yaml --out runs/rest
-name: contact_resting_tool
+# Contact scenario: a soft object swapped for a stiff one mid-run (paper 001 section 5.3).
+# The arm presses the MDS plate of scenes/contact_cell.xml; at 6 s k jumps 300 -> 3000 N/m,
+# at 10 s the damping drops 10 -> 4 N s/m. Run: pcavr estimate config/contact/contact_soft_to_stiff.yaml --out runs/contact
+name: contact_soft_to_stiff
 scene: scenes/contact_cell.xml
 arm: config/arm_fast.yaml
 seed: 1
@@ -18,7 +18,7 @@ motion:
   press_depth_m: 0.012
   fade_in_s: 0.5
   frequencies_hz: [0.7, 1.9, 3.7]
-  amplitudes_m: [0.0, 0.0, 0.0]      # no excitation beyond the press itself
+  amplitudes_m: [0.004, 0.002, 0.001]
   phases_rad: [0.0, 1.0, 2.0]
 measurement:
   encoder_counts_per_rev: 524288   # 19-bit

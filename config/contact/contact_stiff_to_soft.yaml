@@ -1,15 +1,15 @@
-# Contact scenario: a soft object swapped for a stiff one mid-run (paper 001 section 5.3).
-# The arm presses the MDS plate of scenes/contact_cell.xml; at 6 s k jumps 300 -> 3000 N/m,
-# at 10 s the damping drops 10 -> 4 N s/m. Run: pcavr estimate config/scenarios/contact_soft_to_stiff.yaml --out runs/contact
-name: contact_soft_to_stiff
+# Contact scenario: a stiff object swapped for a soft one, then a heavier plate.
+# The arm presses the MDS plate of scenes/contact_cell.xml; at 6 s k drops 3000 -> 300 N/m,
+# at 10 s the mass rises 1 -> 3 kg. Run: pcavr estimate config/contact/contact_stiff_to_soft.yaml --out runs/contact2
+name: contact_stiff_to_soft
 scene: scenes/contact_cell.xml
 arm: config/arm_fast.yaml
 seed: 1
 duration_s: 14.0
-plate: {mass_kg: 1.0, damping_Ns_per_m: 10.0, stiffness_N_per_m: 300.0}
+plate: {mass_kg: 1.0, damping_Ns_per_m: 10.0, stiffness_N_per_m: 3000.0}
 events:
-  - {t_s: 6.0, stiffness_N_per_m: 3000.0}
-  - {t_s: 10.0, damping_Ns_per_m: 4.0}
+  - {t_s: 6.0, stiffness_N_per_m: 300.0}
+  - {t_s: 10.0, mass_kg: 3.0}
 motion:
   hold_s: 0.5
   start_gap_m: 0.003

@@ -1,15 +1,15 @@
-# Contact scenario: a stiff object swapped for a soft one, then a heavier plate.
-# The arm presses the MDS plate of scenes/contact_cell.xml; at 6 s k drops 3000 -> 300 N/m,
-# at 10 s the mass rises 1 -> 3 kg. Run: pcavr estimate config/scenarios/contact_stiff_to_soft.yaml --out runs/contact2
-name: contact_stiff_to_soft
+# Contact scenario: poor excitation. The tool presses and then rests still (no multi-sine), the
+# object stiffens 300 -> 3000 N/m at 6 s and its damping drops at 10 s: the wind-up guards act
+# (see metrics.json). Run: pcavr estimate config/contact/contact_resting_tool.yaml --out runs/rest
+name: contact_resting_tool
 scene: scenes/contact_cell.xml
 arm: config/arm_fast.yaml
 seed: 1
 duration_s: 14.0
-plate: {mass_kg: 1.0, damping_Ns_per_m: 10.0, stiffness_N_per_m: 3000.0}
+plate: {mass_kg: 1.0, damping_Ns_per_m: 10.0, stiffness_N_per_m: 300.0}
 events:
-  - {t_s: 6.0, stiffness_N_per_m: 300.0}
-  - {t_s: 10.0, mass_kg: 3.0}
+  - {t_s: 6.0, stiffness_N_per_m: 3000.0}
+  - {t_s: 10.0, damping_Ns_per_m: 4.0}
 motion:
   hold_s: 0.5
   start_gap_m: 0.003
@@ -18,7 +18,7 @@ motion:
   press_depth_m: 0.012
   fade_in_s: 0.5
   frequencies_hz: [0.7, 1.9, 3.7]
-  amplitudes_m: [0.004, 0.002, 0.001]
+  amplitudes_m: [0.0, 0.0, 0.0]      # no excitation beyond the press itself
   phases_rad: [0.0, 1.0, 2.0]
 measurement:
   encoder_counts_per_rev: 524288   # 19-bit
