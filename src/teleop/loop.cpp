@@ -1,6 +1,7 @@
 #include "teleop/loop.hpp"
 
 #include "teleop/path_follower.hpp"
+#include "teleop/press_contact.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -137,15 +138,26 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
   ds.p_device_m = sc.operator_.device_start_m;
   op::MasterSlaveMapping map(sc.mapping);
   map.index(op::measured_position(dev, ds), res.start_m);
+  // Press task (paper 001): the plate's contact is identified and rendered instead of the VFs.
+  std::unique_ptr<PressContact> press;
+  if (sc.task.kind == "press") {
+    PressSettings ps = sc.press;
+    ps.device_max_force_N = dev.peak_force_N;
+    press = std::make_unique<PressContact>(world, ps, static_cast<std::uint64_t>(sc.seed), dt);
+    res.goal_m.z() -= ps.press_depth_m + 0.002;  // the operator aims below the surface
+  }
   std::unique_ptr<op::Operator> oper = make_operator(sc, map, world, dt);
 
   const long n = std::lround(sc.duration_s / dt);
   if (opt.record) res.trajectory.reserve(static_cast<std::size_t>(n));
   DwellDetector slave{sc.task.tolerance_m, sc.task.dwell_s}, virt{sc.task.tolerance_m, sc.task.dwell_s};
   Vec3 f_cmd_device = Vec3::Zero(), proxy = res.start_m, prev_ree = res.start_m, prev_guidance = Vec3::Zero();
-  double jitter_sq = 0;
+  double jitter_sq = 0, press_sq = 0;
+  long press_n = 0;
   const int target_body = world.body_id(sc.task.target);
   PathFollower follower(res.start_m, arm.controller.max_tool_speed_m_per_s, sc.slave_max_lag_m);
+  Vec3 v_ff = Vec3::Zero(), slave_cmd = res.start_m;
+  bool press_contact_prev = false;
   const auto wall0 = std::chrono::steady_clock::now();
   long k = 0;
   for (; k < n; ++k) {
@@ -168,15 +180,35 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
       out.proxy_m = hip;
     }
     proxy = out.proxy_m;
-    f_cmd_device = map.to_device(out.f_device_N);
 
     world.begin_step();
     const Vec3 ree = world.tcp_position_m();
-    follower.push(proxy);
+    bool pressing = false;
+    if (press) {
+      const PressTick pt = press->step(world, hip);
+      pressing = pt.in_contact;
+      press_contact_prev = pt.in_contact || press->onset_s() >= 0;
+      if (pressing) {
+        out.f_device_N = pt.f_device_base_N;  // rendered contact replaces the virtual fixtures
+        out.f_regional_N = out.f_attractive_N = out.f_repulsive_N = Vec3::Zero();
+        press_sq += (pt.f_rendered_N - pt.f_true_N) * (pt.f_rendered_N - pt.f_true_N);
+        ++press_n;
+        res.metrics.k_hat_N_per_m = pt.theta_hat.z();
+      }
+    }
+    f_cmd_device = map.to_device(out.f_device_N);
+    // In a press contact the route is the HIP's depth, which moves in encoder steps (0.055 mm x
+    // K): a step commanded to a stiff arm against a stiff contact makes the tool hammer the
+    // plate, so the slave takes it through a 30 ms low-pass there (no obstacle corners to cut).
+    slave_cmd = (press && press_contact_prev) ? Vec3(slave_cmd + std::min(1.0, dt / 0.03) * (proxy - slave_cmd)) : proxy;
+    follower.push(slave_cmd);
     Vec3 v_follow;
     // The lag is judged on the controller's reference, which is what joint limits slow down.
     ctl.set_target(follower.advance(ctl.reference_tcp_m(), dt, &v_follow), q_tool);
-    ctl.set_target_velocity(v_follow);
+    // The route moves in encoder steps (0.055 mm x K at the stylus): low-pass the velocity
+    // feed-forward (10 ms) so a step does not become a velocity spike the arm hammers with.
+    v_ff += std::min(1.0, dt / 0.01) * (v_follow - v_ff);
+    ctl.set_target_velocity(v_ff);
     ctl.update(world);
     world.end_step();
     contacts.update(world);
@@ -184,7 +216,7 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
     bool collision = false;
     for (int b = 0; b < world.model()->nbody; ++b)
       if (b != target_body && contacts.touching(b)) collision = true;
-    slave.update(t, (ree - res.goal_m).norm());
+    slave.update(t, press ? (pressing ? 0.0 : 1e9) : (ree - res.goal_m).norm());
     virt.update(t, (proxy - res.goal_m).norm());
     auto& mt = res.metrics;
     mt.path_length_m += (ree - prev_ree).norm();
@@ -192,7 +224,7 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
     prev_ree = ree;
     mt.max_force_N = std::max(mt.max_force_N, out.f_device_N.norm());
     const Vec3 guidance = out.f_device_N - out.f_regional_N;
-    if (k > 0) jitter_sq += (guidance - prev_guidance).squaredNorm();
+    if (k > 0 && !pressing) jitter_sq += (guidance - prev_guidance).squaredNorm();  // guidance only
     prev_guidance = guidance;
     if (opt.record) {
       TickRecord r;
@@ -231,6 +263,11 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
   mt.proxy_time_to_target_s = virt.reached_s;
   mt.guidance_jitter_N = k > 1 ? std::sqrt(jitter_sq / static_cast<double>(k - 1)) : 0.0;
   mt.final_distance_m = (world.tcp_position_m() - res.goal_m).norm();
+  if (press) {
+    mt.contact_onset_s = press->onset_s();
+    mt.rendered_force_rms_error_N = press_n ? std::sqrt(press_sq / static_cast<double>(press_n)) : 0.0;
+    mt.k_true_N_per_m = press->cell().plate().stiffness_N_per_m;
+  }
   // The papers' constraints protect the tool (the REE); contacts of the other links are
   // reported apart.
   for (const auto& e : contacts.events()) {

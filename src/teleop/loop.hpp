@@ -41,6 +41,12 @@ struct RunMetrics {
   double hand_effort_Ns = 0;        // simulated operator: integral of |hand force|
   double final_distance_m = 0;      // slave tool centre to the goal at the end
   std::size_t cloud_points = 0;
+  // Press tasks: contact onset from the force, rendered vs true contact force (contact units),
+  // affRLS's stiffness at the end against the plate's.
+  double contact_onset_s = -1;
+  double rendered_force_rms_error_N = 0;
+  double k_hat_N_per_m = 0;
+  double k_true_N_per_m = 0;
 };
 
 struct RunOptions {

@@ -63,7 +63,11 @@ std::map<std::string, double> metric_values(const RunMetrics& m) {
           {"final_distance_m", m.final_distance_m},
           {"duration_s", m.duration_s},
           {"submovements", static_cast<double>(m.submovements)},
-          {"hand_effort_Ns", m.hand_effort_Ns}};
+          {"hand_effort_Ns", m.hand_effort_Ns},
+          {"contact_onset_s", m.contact_onset_s},
+          {"rendered_force_rms_error_N", m.rendered_force_rms_error_N},
+          {"k_hat_N_per_m", m.k_hat_N_per_m},
+          {"k_true_N_per_m", m.k_true_N_per_m}};
 }
 
 Json metrics_json(const Scenario& sc, const RunResult& r) {
@@ -92,6 +96,12 @@ Json metrics_json(const Scenario& sc, const RunResult& r) {
   j["submovements"] = m.submovements;
   j["hand_effort_Ns"] = m.hand_effort_Ns;
   j["cloud_points"] = m.cloud_points;
+  if (sc.task.kind == "press") {
+    j["contact_onset_s"] = m.contact_onset_s >= 0 ? Json(m.contact_onset_s) : Json();
+    j["rendered_force_rms_error_N"] = m.rendered_force_rms_error_N;
+    j["k_hat_N_per_m"] = m.k_hat_N_per_m;
+    j["k_true_N_per_m"] = m.k_true_N_per_m;
+  }
   Json goal = Json::array();
   for (int i = 0; i < 3; ++i) goal.push_back(r.goal_m[i]);
   j["goal_m"] = goal;

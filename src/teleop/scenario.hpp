@@ -7,7 +7,9 @@
 #include <string>
 #include <vector>
 
+#include "contact/scenario.hpp"
 #include "core/config.hpp"
+#include "estimation/affrls.hpp"
 #include "haptics/settings.hpp"
 #include "operator/mapping.hpp"
 #include "teleop/scene_cloud.hpp"
@@ -72,6 +74,27 @@ struct CloudSourceSettings {
   }
 };
 
+// Press tasks (paper 001): the MDS plate, the slave's measurements, its estimator, and how the
+// rendered contact force is scaled onto the device.
+struct PressSettings {
+  contact::PlateSettings plate;
+  contact::MeasurementSettings measurement;
+  estimation::AffrlsSettings affrls;
+  double press_depth_m = 0.01;       // the operator aims this far below the plate's surface
+  double force_scale = 0.1;          // device N per contact N (a 30 N press feels like 3 N)
+  double device_max_force_N = 3.3;   // set from the device preset at run time
+
+  template <class V>
+  void visit(V& v) {
+    using config::Range;
+    v("plate", plate, "the plate's m, b, k");
+    v("measurement", measurement, "slave-side sensing");
+    v("affrls", affrls, "the estimator");
+    v("press_depth_m", press_depth_m, "intended press depth (m)", Range{0.0, 0.1});
+    v("force_scale", force_scale, "device N per contact N", Range{1e-4, 10.0});
+  }
+};
+
 struct Scenario {
   std::string file;                      // where it was loaded from (for messages)
   std::string name;                      // file stem
@@ -86,6 +109,7 @@ struct Scenario {
   std::string method = "";               // overrides guidance.method when set: laff | pff | none
   haptics::HapticsSettings haptics;      // preset + constraints.params, after overrides
   CloudSourceSettings cloud;
+  PressSettings press;
   double duration_s = 20.0;
   int seed = 1;
   bool stop_when_done = true;            // end the run once the task is reached and dwelt
@@ -103,6 +127,7 @@ struct Scenario {
     v("task", task, "task");
     v("environment", environment, "I (visual only) or II (haptic constraints)", config::Choices{{"I", "II"}});
     v("cloud", cloud, "point cloud source");
+    v("press", press, "press task: plate, sensing, estimator, rendering");
     v("duration_s", duration_s, "duration limit (s)", Range{0.001, 3600.0});
     v("seed", seed, "seed of every random source", Range{0, 2147483647});
     v("stop_when_done", stop_when_done, "stop once the task is done");

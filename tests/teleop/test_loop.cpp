@@ -70,5 +70,23 @@ TEST(Loop, TheOperatorFeelsTheGuidance) {
   EXPECT_GT(max_dev, 0.005);
 }
 
+TEST(Loop, PressTaskIdentifiesThePlateAndRendersItsContact) {
+  const Scenario sc = load_scenario("config/scenarios/paper001_press_env2.yaml");
+  const RunResult r = run_scenario(sc);
+  EXPECT_TRUE(r.metrics.reached);
+  EXPECT_GT(r.metrics.contact_onset_s, 0.0);
+  EXPECT_NEAR(r.metrics.k_hat_N_per_m, sc.press.plate.stiffness_N_per_m, 0.1 * sc.press.plate.stiffness_N_per_m);
+  // While pressing, the device force is the rendered contact (upwards), never more than the device gives.
+  int pressing_rows = 0;
+  for (const auto& row : r.trajectory) {
+    EXPECT_LE(row.f_device_N.norm(), 3.3 + 1e-9);
+    if (row.t_s > 3.0 && row.f_contact_N.z() > 1.0) {
+      ++pressing_rows;
+      EXPECT_GE(row.f_device_N.z(), 0.0);
+    }
+  }
+  EXPECT_GT(pressing_rows, 1000);
+}
+
 }  // namespace
 }  // namespace pcavr::teleop
