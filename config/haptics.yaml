@@ -4,7 +4,7 @@
 tick_s: 0.001
 regional:
   tool_radius_m: 0.010          # the probe sphere; the whole sphere is kept outside the cloud
-  detection_radius_m: 0.010     # R_f beyond the tool surface: kernel radius 20 mm (~100-400 points)
+  detection_radius_m: 0.020     # R_f beyond the tool surface: kernel radius 30 mm (noise-robust en)
   clearance_m: 0.001            # RR beyond the tool surface: proxy held 11 mm from the points
   stiffness_N_per_m: 800.0      # K: 1 mm -> 0.8 N; Geomagic Touch renders ~1.2 N/mm at most
   damping_N_s_per_m: 2.0        # B, on the HIP velocity into the surface only

@@ -11,7 +11,7 @@ namespace pcavr::haptics {
 
 struct RegionalSettings {
   double tool_radius_m = 0.010;       // the arm's spherical probe
-  double detection_radius_m = 0.010;  // R_f, measured from the tool surface: the implicit surface
+  double detection_radius_m = 0.020;  // R_f, measured from the tool surface: the implicit surface
                                       // uses points within tool_radius + R_f of the proxy
   double clearance_m = 0.001;         // RR beyond the tool surface: proxy held at tool_radius + RR
   double stiffness_N_per_m = 800.0;   // K of eq. (17)
