@@ -223,7 +223,9 @@ Vec3 laff_repulsion(const SpatialIndex& index, std::uint32_t obstacle_mask, cons
     for (int i = 1; i <= g.prediction_steps; ++i) {
       const Vec3 es = p + (i * R) * d_t;
       const LocalSurface ahead = surface_at(index, obstacle_mask, es, R);
-      if (!ahead.valid) break;
+      // No surface near ES_i ends the prediction; so does a surface that does not face back
+      // along the ray (en . d_t >= -0.1): beside the ray, or behind ES_i once the ray crossed it.
+      if (!ahead.valid || ahead.en.dot(d_t) >= -0.1) break;
       // Step 3: weighted contribution of the predicted point, eq. (12)-(13)
       u_rep += prediction_weight(p, es) * sigmoid_repulsion(implicit_value(ahead, es), ahead.en, g.gamma_per_m);
       ++used;
