@@ -44,31 +44,35 @@ class VoxelHashIndex final : public SpatialIndex {
     IndexBuildStats st;
     const std::size_t n_in = p_m.size();
     const bool slots = !slot.empty();
-    // Bounds of the finite points fix the grid origin.
+    // Pass 1: bounds of the finite points (the grid origin) and the slots in use, which fix the
+    // per-cell run layout (cell-major, slot-minor).
     Eigen::Vector3f lo = Eigen::Vector3f::Constant(std::numeric_limits<float>::max());
     std::size_t finite = 0;
+    int max_slot = 0;
     for (std::size_t i = 0; i < n_in; ++i) {
       const Eigen::Vector3f& p = p_m[i];
       if (!std::isfinite(p.x()) || !std::isfinite(p.y()) || !std::isfinite(p.z())) continue;
       lo = lo.cwiseMin(p);
       ++finite;
+      if (slots && slot[i] < kMaxSlots) max_slot = std::max<int>(max_slot, slot[i]);
     }
     st.dropped = n_in - finite;
     origin_ = finite ? lo : Eigen::Vector3f::Zero();
+    n_slots_ = max_slot + 1;
 
-    // Slots in use decide the per-cell run layout (cell-major, slot-minor).
-    n_slots_ = 1;
-    if (slots)
-      for (std::size_t i = 0; i < n_in && i < slot.size(); ++i)
-        if (slot[i] < kMaxSlots) n_slots_ = std::max<int>(n_slots_, slot[i] + 1);
-
-    // Table of occupied cells: open addressing, sized from the point count, grown if crowded.
+    // Pass 2: cell of every point through an open-addressing table of occupied cells (sized from
+    // the point count, grown if crowded), counting points per (cell, slot) run. Neighbouring
+    // points of an organised cloud mostly share a cell, so the last lookup is cached.
     std::size_t cap = 1024;
     while (cap < finite / 8) cap <<= 1;
     reset_table(cap);
     cell_of_.resize(n_in);
     n_cells_ = 0;
     cell_key_.clear();
+    run_begin_.clear();
+    run_begin_.push_back(0);
+    std::uint64_t last_key = kEmptyKey;
+    std::uint32_t last_cell = kNone;
     for (std::size_t i = 0; i < n_in; ++i) {
       const Eigen::Vector3f& p = p_m[i];
       const std::uint8_t s = slots ? slot[i] : 0;
@@ -77,13 +81,18 @@ class VoxelHashIndex final : public SpatialIndex {
         continue;
       }
       const std::uint64_t key = key_of(p);
-      cell_of_[i] = find_or_insert(key);
+      if (key != last_key) {
+        last_key = key;
+        last_cell = find_or_insert(key);
+        if (run_begin_.size() < (n_cells_ * n_slots_) + 1) run_begin_.resize(n_cells_ * n_slots_ + 1, 0);
+      }
+      const std::uint32_t run = last_cell * static_cast<std::uint32_t>(n_slots_) + s;
+      cell_of_[i] = run;
+      ++run_begin_[run + 1];
     }
-    // Counting sort by (cell, slot).
+    // Pass 3: prefix sums and the scatter into cell-sorted SoA arrays.
     const std::size_t runs = n_cells_ * static_cast<std::size_t>(n_slots_);
-    run_begin_.assign(runs + 1, 0);
-    for (std::size_t i = 0; i < n_in; ++i)
-      if (cell_of_[i] != kNone) ++run_begin_[cell_of_[i] * n_slots_ + (slots ? slot[i] : 0) + 1];
+    run_begin_.resize(runs + 1, 0);
     for (std::size_t r = 0; r < runs; ++r) run_begin_[r + 1] += run_begin_[r];
     const std::size_t n = run_begin_[runs];
     x_.resize(n);
@@ -92,8 +101,9 @@ class VoxelHashIndex final : public SpatialIndex {
     idx_.resize(n);
     fill_.assign(run_begin_.begin(), run_begin_.end() - 1);
     for (std::size_t i = 0; i < n_in; ++i) {
-      if (cell_of_[i] == kNone) continue;
-      const std::uint32_t at = fill_[cell_of_[i] * n_slots_ + (slots ? slot[i] : 0)]++;
+      const std::uint32_t run = cell_of_[i];
+      if (run == kNone) continue;
+      const std::uint32_t at = fill_[run]++;
       x_[at] = p_m[i].x();
       y_[at] = p_m[i].y();
       z_[at] = p_m[i].z();
@@ -155,12 +165,10 @@ class VoxelHashIndex final : public SpatialIndex {
   static std::uint64_t pack(long ix, long iy, long iz) {
     return (static_cast<std::uint64_t>(ix) << 42) | (static_cast<std::uint64_t>(iy) << 21) | static_cast<std::uint64_t>(iz);
   }
+  // g >= 0 for indexed points (the origin is their minimum), so truncation is floor.
   std::uint64_t key_of(const Eigen::Vector3f& p) const {
-    const Eigen::Vector3f g = (p - origin_) * inv_cell_;
-    const long ix = std::min(kMaxCoord, std::max(0L, static_cast<long>(std::floor(g.x()))));
-    const long iy = std::min(kMaxCoord, std::max(0L, static_cast<long>(std::floor(g.y()))));
-    const long iz = std::min(kMaxCoord, std::max(0L, static_cast<long>(std::floor(g.z()))));
-    return pack(ix, iy, iz);
+    const Eigen::Vector3f g = ((p - origin_) * inv_cell_).cwiseMax(0.0f).cwiseMin(static_cast<float>(kMaxCoord));
+    return pack(static_cast<long>(g.x()), static_cast<long>(g.y()), static_cast<long>(g.z()));
   }
 
   void reset_table(std::size_t cap) {

@@ -38,15 +38,20 @@ haptics::HapticsSettings settings_for(const std::string& backend) {
   return s;
 }
 
-// A closed path around and over obstacle 2 (box x 0.05..0.20, y -0.10..0.02, z 0..0.10) and
-// past obstacle 1, 1-3 cm from their faces (within R_l = 5 cm), pressing into the top at times.
-std::vector<Vec3> obstacle_path(int n) {
+// A closed path at 0.2 m/s (0.2 mm per tick) that stays within R_l = 5 cm of obstacle surfaces:
+// around obstacle 2 (box x 0.05..0.20, y -0.10..0.02, z 0..0.10) 2.5 cm off its walls, pressing
+// onto its top, past obstacle 5 (box x -0.06..0, y 0.06..0.14) 2 cm off, brushing the cylinder
+// (axis (-0.05, 0.22), r 0.04), into the 4 cm gap between the cylinder and obstacle 1 (+x face
+// x = -0.13), down onto the table there, and back.
+std::vector<Vec3> obstacle_path() {
+  const Vec3 A(0.025, -0.04, 0.05), H(0.025, 0.045, 0.06), I(0.02, 0.10, 0.06), J(-0.03, 0.16, 0.06), E(-0.11, 0.20, 0.08);
+  const std::vector<Vec3> wp = {A, {0.125, 0.045, 0.05}, {0.225, -0.04, 0.05}, {0.125, -0.125, 0.05}, A,
+                                {0.125, -0.04, 0.12}, {0.125, -0.04, 0.105}, {0.025, -0.04, 0.08}, H, I, J, E,
+                                {-0.11, 0.20, 0.005}, E, J, I, H, A};
   std::vector<Vec3> p;
-  p.reserve(n);
-  for (int i = 0; i < n; ++i) {
-    const double s = 2 * M_PI * i / n;
-    const Vec3 c(0.125, -0.04, 0.10);
-    p.emplace_back(c + Vec3(0.10 * std::cos(s), 0.08 * std::sin(s), 0.005 + 0.02 * std::sin(3 * s)));
+  for (std::size_t i = 0; i + 1 < wp.size(); ++i) {
+    const int n = std::max(1, static_cast<int>((wp[i + 1] - wp[i]).norm() / 0.0002));
+    for (int k = 0; k < n; ++k) p.push_back(wp[i] + (wp[i + 1] - wp[i]) * (double(k) / n));
   }
   return p;
 }
@@ -68,13 +73,17 @@ void BM_HapticTick(benchmark::State& state, std::string backend) {
   haptics::ConstraintModel model(settings_for(backend));
   model.set_target_labels({4});
   model.update_cloud(c);
-  const auto path = obstacle_path(4000);  // 4 s per lap at 1 kHz
+  const auto path = obstacle_path();
+  // Share of the path within R_l of an obstacle's points (computed once, outside the timing).
+  int near = 0;
+  for (const Vec3& h : path)
+    near += haptics::nearest_distance(model.index(), model.obstacle_mask(), h, 0.05) <= 0.05;
   haptics::ConstraintState st;
   haptics::TickOutput out;
   std::vector<double> us;
   us.reserve(1 << 20);
   std::size_t k = 0;
-  long contacts = 0, predictions = 0;
+  long contacts = 0, predictions = 0, repelled = 0;
   for (auto _ : state) {
     const auto t0 = std::chrono::steady_clock::now();
     haptics::tick(model, st, path[k], out);
@@ -83,6 +92,7 @@ void BM_HapticTick(benchmark::State& state, std::string backend) {
     if (us.size() < us.capacity()) us.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
     contacts += out.in_contact;
     predictions += out.predictions;
+    repelled += out.f_repulsive_N.squaredNorm() > 0;
     k = (k + 1) % path.size();
   }
   std::sort(us.begin(), us.end());
@@ -92,6 +102,8 @@ void BM_HapticTick(benchmark::State& state, std::string backend) {
   }
   state.counters["contact_frac"] = us.empty() ? 0 : double(contacts) / double(us.size());
   state.counters["pred_per_tick"] = us.empty() ? 0 : double(predictions) / double(us.size());
+  state.counters["repel_frac"] = us.empty() ? 0 : double(repelled) / double(us.size());
+  state.counters["path_within_Rl"] = double(near) / double(path.size());
 }
 
 void register_all() {

@@ -114,6 +114,7 @@ struct TableScene {
       {Vec3(-0.25, 0.05, 0.0), Vec3(-0.13, 0.17, 0.15), 1},   // obstacle
       {Vec3(0.05, -0.10, 0.0), Vec3(0.20, 0.02, 0.10), 2},    // obstacle
       {Vec3(0.22, 0.18, 0.0), Vec3(0.28, 0.24, 0.06), 4},     // target
+      {Vec3(-0.06, 0.06, 0.0), Vec3(0.0, 0.14, 0.12), 5},     // obstacle
   };
   std::vector<SceneCylinder> cylinders = {{Vec3(-0.05, 0.22, 0.0), 0.04, 0.20, 3}};
   Vec3 camera_m = Vec3(0.0, -0.75, 0.95);  // looking at the table centre from the front, above
