@@ -47,12 +47,14 @@ class VoxelHashIndex final : public SpatialIndex {
     // Pass 1: bounds of the finite points (the grid origin) and the slots in use, which fix the
     // per-cell run layout (cell-major, slot-minor).
     Eigen::Vector3f lo = Eigen::Vector3f::Constant(std::numeric_limits<float>::max());
+    Eigen::Vector3f hi = -lo;
     std::size_t finite = 0;
     int max_slot = 0;
     for (std::size_t i = 0; i < n_in; ++i) {
       const Eigen::Vector3f& p = p_m[i];
       if (!std::isfinite(p.x()) || !std::isfinite(p.y()) || !std::isfinite(p.z())) continue;
       lo = lo.cwiseMin(p);
+      hi = hi.cwiseMax(p);
       ++finite;
       if (slots && slot[i] < kMaxSlots) max_slot = std::max<int>(max_slot, slot[i]);
     }
@@ -63,9 +65,21 @@ class VoxelHashIndex final : public SpatialIndex {
     // Pass 2: cell of every point through an open-addressing table of occupied cells (sized from
     // the point count, grown if crowded), counting points per (cell, slot) run. Neighbouring
     // points of an organised cloud mostly share a cell, so the last lookup is cached.
-    std::size_t cap = 1024;
-    while (cap < finite / 8) cap <<= 1;
-    reset_table(cap);
+    // A cloud of bounded extent (a work cell: about 100k cells of 2 cm) gets a dense cell table,
+    // one load per lookup; a sprawling one (a raw far-range capture) the hash table.
+    dense_ = false;
+    if (finite) {
+      const std::uint64_t k = key_of(hi);
+      nx_ = static_cast<long>(k >> 42) + 1, ny_ = static_cast<long>(k >> 21 & kMaxCoord) + 1, nz_ = static_cast<long>(k & kMaxCoord) + 1;
+      dense_ = static_cast<double>(nx_) * ny_ * nz_ <= kDenseMaxCells;
+    }
+    if (dense_) {
+      dense_cell_.assign(static_cast<std::size_t>(nx_ * ny_ * nz_), kNone);
+    } else {
+      std::size_t cap = 1024;
+      while (cap < finite / 8) cap <<= 1;
+      reset_table(cap);
+    }
     cell_of_.resize(n_in);
     n_cells_ = 0;
     cell_key_.clear();
@@ -144,8 +158,11 @@ class VoxelHashIndex final : public SpatialIndex {
           const float ddz = axis_gap(qg.z(), iz);
           // Cull cells whose box lies outside the sphere (with slack: the exact test is per point).
           if (ddx * ddx + ddy * ddy + ddz * ddz > rc2 * 1.0001f + 1e-6f) continue;
-          const std::uint32_t c = find(pack(ix, iy, iz));
-          if (c != kNone) visit_cell(c, q, r2, mask, sink);
+          const std::uint32_t c = dense_ ? find_dense(ix, iy, iz) : find(pack(ix, iy, iz));
+          if (c == kNone) continue;
+          // A cell whose farthest corner is inside the sphere (with margin) needs no per-point test.
+          const float fx = axis_far(qg.x(), ix), fy = axis_far(qg.y(), iy), fz = axis_far(qg.z(), iz);
+          visit_cell(c, q, r2, mask, sink, fx * fx + fy * fy + fz * fz < rc2 * 0.9999f - 1e-6f);
         }
       }
     }
@@ -158,6 +175,10 @@ class VoxelHashIndex final : public SpatialIndex {
   static constexpr std::uint32_t kNone = 0xFFFFFFFFu;
   static constexpr long kMaxCoord = (1L << 21) - 1;
 
+  static float axis_far(float qc, long i) {
+    const float lo = static_cast<float>(i);
+    return std::max(std::abs(qc - lo), std::abs(lo + 1.0f - qc));
+  }
   static float axis_gap(float qc, long i) {
     const float lo = static_cast<float>(i), hi = lo + 1.0f;
     return qc < lo ? lo - qc : (qc > hi ? qc - hi : 0.0f);
@@ -177,6 +198,10 @@ class VoxelHashIndex final : public SpatialIndex {
     mask_ = cap - 1;
     shift_ = 64 - static_cast<int>(std::log2(static_cast<double>(cap)) + 0.5);
   }
+  std::uint32_t find_dense(long ix, long iy, long iz) const {
+    if (ix >= nx_ || iy >= ny_ || iz >= nz_) return kNone;
+    return dense_cell_[static_cast<std::size_t>((ix * ny_ + iy) * nz_ + iz)];
+  }
   std::uint32_t find(std::uint64_t key) const {
     std::size_t h = static_cast<std::size_t>(hash_key(key) >> shift_);
     while (true) {
@@ -187,6 +212,12 @@ class VoxelHashIndex final : public SpatialIndex {
     }
   }
   std::uint32_t find_or_insert(std::uint64_t key) {
+    if (dense_) {
+      std::uint32_t& c = dense_cell_[static_cast<std::size_t>(((static_cast<long>(key >> 42) * ny_) + static_cast<long>(key >> 21 & kMaxCoord)) * nz_ +
+                                                              static_cast<long>(key & kMaxCoord))];
+      if (c == kNone) c = static_cast<std::uint32_t>(n_cells_++);
+      return c;
+    }
     std::size_t h = static_cast<std::size_t>(hash_key(key) >> shift_);
     while (true) {
       const std::uint64_t k = table_key_[h];
@@ -213,12 +244,17 @@ class VoxelHashIndex final : public SpatialIndex {
     }
   }
 
-  void visit_cell(std::size_t c, const Eigen::Vector3f& q, float r2, std::uint32_t mask, NeighbourSink& sink) const {
+  void visit_cell(std::size_t c, const Eigen::Vector3f& q, float r2, std::uint32_t mask, NeighbourSink& sink,
+                  bool inside = false) const {
     for (int s = 0; s < n_slots_; ++s) {
       if (!(mask >> s & 1u)) continue;
       const std::size_t run = c * n_slots_ + s;
       const std::uint32_t b = run_begin_[run], e = run_begin_[run + 1];
       if (b == e) continue;
+      if (inside) {
+        sink.block(static_cast<std::uint8_t>(s), &x_[b], &y_[b], &z_[b], &idx_[b], e - b);
+        continue;
+      }
       // Exact filter into contiguous chunks: consecutive accepted points are handed over as one
       // block without copying.
       std::uint32_t i = b;
@@ -241,6 +277,10 @@ class VoxelHashIndex final : public SpatialIndex {
   std::vector<std::uint64_t> table_key_;
   std::vector<std::uint32_t> table_cell_;
   std::vector<std::uint64_t> cell_key_;
+  static constexpr double kDenseMaxCells = 1 << 21;  // 8 MB of cell ids at most
+  bool dense_ = false;
+  long nx_ = 0, ny_ = 0, nz_ = 0;
+  std::vector<std::uint32_t> dense_cell_;
   std::vector<std::uint32_t> cell_of_, run_begin_, fill_;
   std::vector<float> x_, y_, z_;
   std::vector<std::uint32_t> idx_;

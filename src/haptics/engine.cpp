@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <new>
 
 #include "core/error.hpp"
 #include "haptics/guidance_math.hpp"
@@ -24,13 +25,13 @@ Eigen::Vector3f to_f(const Vec3& v) { return v.cast<float>(); }
 class SurfaceSink final : public NeighbourSink {
  public:
   SurfaceSink(const Vec3& q, double R) : q_(q), qf_(to_f(q)), R_(R) {}
+  ~SurfaceSink() override {}
   void block(std::uint8_t slot, const float* x, const float* y, const float* z, const std::uint32_t*, std::size_t n) override {
-    accumulate_surface(sums[slot], qf_, R_, x, y, z, n);
-    used |= 1u << slot;
-    for (std::size_t i = 0; i < n; ++i) {
-      const double dx = x[i] - q_.x(), dy = y[i] - q_.y(), dz = z[i] - q_.z();
-      min_d2 = std::min(min_d2, dx * dx + dy * dy + dz * dz);
+    if (!(used >> slot & 1u)) {
+      new (&sums[slot]) SurfaceSums();  // lazily: most queries touch one or two slots
+      used |= 1u << slot;
     }
+    accumulate_surface(sums[slot], qf_, R_, x, y, z, n);
   }
   SurfaceSums combined(std::uint32_t mask) const {
     SurfaceSums c;
@@ -44,14 +45,32 @@ class SurfaceSink final : public NeighbourSink {
     }
     return c;
   }
-  std::array<SurfaceSums, kMaxSlots> sums{};
+  // Only slots with their bit in `used` are initialised (placement-new in block()).
+  union {
+    SurfaceSums sums[kMaxSlots];
+  };
   std::uint32_t used = 0;
-  double min_d2 = 1e300;
 
  private:
   Vec3 q_;
   Eigen::Vector3f qf_;
   double R_;
+};
+
+// Nearest point of a query.
+class NearestSink final : public NeighbourSink {
+ public:
+  explicit NearestSink(const Vec3& q) : q_(q) {}
+  void block(std::uint8_t, const float* x, const float* y, const float* z, const std::uint32_t*, std::size_t n) override {
+    for (std::size_t i = 0; i < n; ++i) {
+      const double dx = x[i] - q_.x(), dy = y[i] - q_.y(), dz = z[i] - q_.z();
+      min_d2 = std::min(min_d2, dx * dx + dy * dy + dz * dz);
+    }
+  }
+  double min_d2 = 1e300;
+
+ private:
+  Vec3 q_;
 };
 
 // Sums by distance shell (inner, middle, outer third of R) for the robot-centred PFF.
@@ -82,7 +101,9 @@ class SweepSink final : public NeighbourSink {
     for (std::size_t i = 0; i < n; ++i) {
       const Vec3 m(p0_.x() - x[i], p0_.y() - y[i], p0_.z() - z[i]);
       const double b = d_.dot(m);
-      const double c = m.squaredNorm() - r2_;
+      const double m2 = m.squaredNorm();
+      min_d2 = std::min(min_d2, m2);
+      const double c = m2 - r2_;
       double t;
       if (c <= 0) {
         if (b >= 0) continue;  // already touching but moving away
@@ -100,6 +121,7 @@ class SweepSink final : public NeighbourSink {
     }
   }
   double t_hit = 2.0;
+  double min_d2 = 1e300;  // nearest point to the start, squared (the inside test)
   Vec3 hit = Vec3::Zero();
 
  private:
@@ -188,17 +210,19 @@ LocalSurface surface_at(const SpatialIndex& index, std::uint32_t mask, const Vec
   return surface_from_sums(sink.combined(mask), q_m);
 }
 
-double sweep_sphere(const SpatialIndex& index, std::uint32_t mask, const Vec3& p0_m, const Vec3& d_m, double r_m, Vec3* hit_m) {
+double sweep_sphere(const SpatialIndex& index, std::uint32_t mask, const Vec3& p0_m, const Vec3& d_m, double r_m, Vec3* hit_m,
+                    double* start_clearance_m) {
   SweepSink sink(p0_m, d_m, r_m);
   const double L = d_m.norm();
   if (!(L > 0)) return 2.0;
   index.radius_query(to_f(p0_m + 0.5 * d_m), static_cast<float>(0.5 * L + r_m + 1e-6), mask, sink);
+  if (start_clearance_m) *start_clearance_m = sink.min_d2 < 1e299 ? std::sqrt(sink.min_d2) : r_m + 1;
   if (sink.t_hit <= 1.0 && hit_m) *hit_m = sink.hit;
   return sink.t_hit <= 1.0 ? sink.t_hit : 2.0;
 }
 
 double nearest_distance(const SpatialIndex& index, std::uint32_t mask, const Vec3& q_m, double max_m) {
-  SurfaceSink sink(q_m, max_m);
+  NearestSink sink(q_m);
   index.radius_query(to_f(q_m), static_cast<float>(max_m), mask, sink);
   return sink.min_d2 < 1e299 ? std::sqrt(sink.min_d2) : max_m + 1;
 }
@@ -336,19 +360,25 @@ void tick(const ConstraintModel& model, ConstraintState& st, const Vec3& hip_in,
 
   // 1) Live clouds: a surface that moved into the resting tool pushes the proxy out along the
   //    implicit-surface normal (eq. 18 direction), by the exact amount that frees the sphere.
-  for (int it = 0; it < 3; ++it) {
-    SurfaceSink sink(p, rk);
-    index.radius_query(to_f(p), static_cast<float>(rk), forbidden, sink);
-    if (!(sink.min_d2 < rc * rc)) break;
-    const LocalSurface surf = surface_from_sums(sink.combined(forbidden), p);
-    const Vec3 n = surf.valid ? surf.en : st.contact_normal;
-    PushSink push(p, n, rc);
-    index.radius_query(to_f(p), static_cast<float>(rc), forbidden, push);
-    if (push.inside == 0) break;
-    p += (push.push + kEps_m) * n;
-    n_contact = n;
-    contact = true;
-    if (it == 0) ++st.depenetrations;
+  //    The inside test rides on the first sweep's query (or a small one when the HIP rests).
+  const auto depenetrate = [&]() {
+    for (int it = 0; it < 3; ++it) {
+      const LocalSurface surf = surface_at(index, forbidden, p, rk);
+      const Vec3 n = surf.valid ? surf.en : st.contact_normal;
+      PushSink push(p, n, rc);
+      index.radius_query(to_f(p), static_cast<float>(rc), forbidden, push);
+      if (push.inside == 0) break;
+      p += (push.push + kEps_m) * n;
+      n_contact = n;
+      contact = true;
+      if (it == 0) ++st.depenetrations;
+    }
+  };
+  const double inside_m = rc - 1e-7;  // closer than this to a point: the tool is inside the cloud
+  bool inside_checked = false;
+  if (!((hip - p).norm() > 1e-9)) {
+    if (nearest_distance(index, forbidden, p, rc) < inside_m) depenetrate();
+    inside_checked = true;
   }
 
   // 2) God-object sweep towards the HIP; on contact, slide: the goal becomes the HIP projected
@@ -363,7 +393,15 @@ void tick(const ConstraintModel& model, ConstraintState& st, const Vec3& hip_in,
     const double L = d.norm();
     if (!(L > 1e-9)) break;
     Vec3 q_hit;
-    const double t = sweep_sphere(index, forbidden, p, d, rc, &q_hit);
+    double start_clearance = rc;
+    const double t = sweep_sphere(index, forbidden, p, d, rc, &q_hit, inside_checked ? nullptr : &start_clearance);
+    if (!inside_checked) {
+      inside_checked = true;
+      if (start_clearance < inside_m) {
+        depenetrate();
+        continue;  // sweep again from the freed position
+      }
+    }
     if (t > 1.0) {
       p = goal;
       break;

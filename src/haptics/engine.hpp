@@ -93,9 +93,10 @@ void tick(const ConstraintModel& model, ConstraintState& state, const Vec3& hip_
 // Implicit surface of the points of `slot_mask` within radius_m of q (eq. 3-7).
 LocalSurface surface_at(const cloud::SpatialIndex& index, std::uint32_t slot_mask, const Vec3& q_m, double radius_m);
 // Sphere sweep: first t in [0, 1] at which a sphere of radius r_m moving p0 -> p0 + d touches a
-// point of slot_mask; returns 2 when none. *hit_m receives that point.
+// point of slot_mask; returns 2 when none. *hit_m receives that point; *start_clearance_m (when
+// given) the distance from p0 to the nearest point the sweep looked at (r_m + 1 when none).
 double sweep_sphere(const cloud::SpatialIndex& index, std::uint32_t slot_mask, const Vec3& p0_m, const Vec3& d_m,
-                    double r_m, Vec3* hit_m);
+                    double r_m, Vec3* hit_m, double* start_clearance_m = nullptr);
 // Distance from q to the nearest point of slot_mask within max_m (max_m + 1 when none).
 double nearest_distance(const cloud::SpatialIndex& index, std::uint32_t slot_mask, const Vec3& q_m, double max_m);
 // LAFF repulsion U'_rep (1/m, eq. 11-13) and the number of predicted points used.

@@ -1,33 +1,49 @@
 #include "haptics/implicit_surface.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace pcavr::haptics {
+
+namespace {
+
+// paper 000 eq. (3)-(4) for one point relative to q: returns W and adds W*(p - q) to the sums.
+inline double wendland_term(double dx, double dy, double dz, double inv_R) {
+  // paper 000 eq. (3): r(p) = |REE - p|
+  const double t = std::sqrt(dx * dx + dy * dy + dz * dz) * inv_R;
+  // paper 000 eq. (4): Wendland weight (clamped at R: the index filter is in float)
+  const double a = t < 1.0 ? 1.0 - t : 0.0;
+  const double a2 = a * a;
+  return a2 * a2 * a2 * (35.0 * t * t + 18.0 * t + 3.0);
+}
+
+}  // namespace
 
 void accumulate_surface(SurfaceSums& s, const Eigen::Vector3f& q_m, double R_m, const float* x_m, const float* y_m,
                         const float* z_m, std::size_t n) {
   const double inv_R = 1.0 / R_m;
   const double qx = q_m.x(), qy = q_m.y(), qz = q_m.z();
+  // Vectorised reduction (lane-wise partial sums; the order is fixed for a given block, so the
+  // results are deterministic).
   double sw = 0, sx = 0, sy = 0, sz = 0;
   float lx = s.lo_m.x(), ly = s.lo_m.y(), lz = s.lo_m.z(), hx = s.hi_m.x(), hy = s.hi_m.y(), hz = s.hi_m.z();
+#pragma omp simd reduction(+ : sw, sx, sy, sz)
   for (std::size_t i = 0; i < n; ++i) {
     const double dx = x_m[i] - qx, dy = y_m[i] - qy, dz = z_m[i] - qz;
-    // paper 000 eq. (3): r(p) = |REE - p|
-    const double t = std::sqrt(dx * dx + dy * dy + dz * dz) * inv_R;
-    // paper 000 eq. (4): Wendland weight (clamped at R: the index filter is in float)
-    const double a = t < 1.0 ? 1.0 - t : 0.0;
-    const double a2 = a * a;
-    const double w = a2 * a2 * a2 * (35.0 * t * t + 18.0 * t + 3.0);
+    const double w = wendland_term(dx, dy, dz, inv_R);
     sw += w;
     sx += w * dx;
     sy += w * dy;
     sz += w * dz;
-    lx = std::min(lx, x_m[i]);
-    ly = std::min(ly, y_m[i]);
-    lz = std::min(lz, z_m[i]);
-    hx = std::max(hx, x_m[i]);
-    hy = std::max(hy, y_m[i]);
-    hz = std::max(hz, z_m[i]);
+  }
+  // paper 000 eq. (7): X/Y/Z_lim of the points used
+  for (std::size_t j = 0; j < n; ++j) {
+    lx = std::min(lx, x_m[j]);
+    ly = std::min(ly, y_m[j]);
+    lz = std::min(lz, z_m[j]);
+    hx = std::max(hx, x_m[j]);
+    hy = std::max(hy, y_m[j]);
+    hz = std::max(hz, z_m[j]);
   }
   s.w += sw;
   s.w_rel += Vec3(sx, sy, sz);

@@ -7,6 +7,7 @@
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <chrono>
 #include <map>
 #include <memory>
@@ -33,12 +34,13 @@ const cloud::PointCloud& table_cloud(int points) {
 haptics::HapticsSettings settings_for(const std::string& backend) {
   haptics::HapticsSettings s;
   s.index.backend = backend;
+  if (const char* c = std::getenv("PCAVR_BENCH_CELL_M")) s.index.cell_size_m = std::atof(c);  // exploration only
   s.guidance.method = "laff";
   s.guidance.prediction_steps = 5;
   return s;
 }
 
-// A closed path at 0.2 m/s (0.2 mm per tick) that stays within R_l = 5 cm of obstacle surfaces:
+// A closed path at 0.4 m/s (0.4 mm per tick, about 3,800 ticks per lap) that stays within R_l = 5 cm of obstacle surfaces:
 // around obstacle 2 (box x 0.05..0.20, y -0.10..0.02, z 0..0.10) 2.5 cm off its walls, pressing
 // onto its top, past obstacle 5 (box x -0.06..0, y 0.06..0.14) 2 cm off, brushing the cylinder
 // (axis (-0.05, 0.22), r 0.04), into the 4 cm gap between the cylinder and obstacle 1 (+x face
@@ -50,7 +52,7 @@ std::vector<Vec3> obstacle_path() {
                                 {-0.11, 0.20, 0.005}, E, J, I, H, A};
   std::vector<Vec3> p;
   for (std::size_t i = 0; i + 1 < wp.size(); ++i) {
-    const int n = std::max(1, static_cast<int>((wp[i + 1] - wp[i]).norm() / 0.0002));
+    const int n = std::max(1, static_cast<int>((wp[i + 1] - wp[i]).norm() / 0.0004));
     for (int k = 0; k < n; ++k) p.push_back(wp[i] + (wp[i + 1] - wp[i]) * (double(k) / n));
   }
   return p;
@@ -95,14 +97,18 @@ void BM_HapticTick(benchmark::State& state, std::string backend) {
     repelled += out.f_repulsive_N.squaredNorm() > 0;
     k = (k + 1) % path.size();
   }
+  const double ticks = static_cast<double>(us.size());
+  // Statistics over whole laps only, so that every back-end is judged on the same queries.
+  if (us.size() >= path.size()) us.resize(us.size() / path.size() * path.size());
+  state.counters["laps"] = double(us.size()) / double(path.size());
   std::sort(us.begin(), us.end());
   if (!us.empty()) {
     state.counters["tick_median_us"] = us[us.size() / 2];
     state.counters["tick_p99_us"] = us[std::min(us.size() - 1, us.size() * 99 / 100)];
   }
-  state.counters["contact_frac"] = us.empty() ? 0 : double(contacts) / double(us.size());
-  state.counters["pred_per_tick"] = us.empty() ? 0 : double(predictions) / double(us.size());
-  state.counters["repel_frac"] = us.empty() ? 0 : double(repelled) / double(us.size());
+  state.counters["contact_frac"] = ticks > 0 ? double(contacts) / ticks : 0;
+  state.counters["pred_per_tick"] = ticks > 0 ? double(predictions) / ticks : 0;
+  state.counters["repel_frac"] = ticks > 0 ? double(repelled) / ticks : 0;
   state.counters["path_within_Rl"] = double(near) / double(path.size());
 }
 
