@@ -33,6 +33,14 @@ TEST(HapticsSettings, PaperPresetHoldsTheLiteralValues) {
   EXPECT_EQ(model.guidance(), GuidanceMethod::kLaff);
 }
 
+TEST(HapticsSettings, PffPresetDiffersFromTheDefaultOnlyInTheGuidanceMethod) {
+  HapticsSettings p = load_haptics_settings("config/haptics_pff.yaml");
+  EXPECT_EQ(p.guidance.method, "pff");
+  EXPECT_EQ(ConstraintModel(p).guidance(), GuidanceMethod::kPff);
+  p.guidance.method = "laff";
+  EXPECT_EQ(config::to_yaml(p), config::to_yaml(HapticsSettings{}));
+}
+
 TEST(HapticsSettings, BadFilesAreInputErrorsNamingTheKey) {
   const auto expect_error = [](const std::string& yaml, const std::string& needle) {
     const std::string f = write_temp("bad.yaml", yaml);

@@ -1,0 +1,32 @@
+# Constraint engine with paper 001's robot-centred potential force field as the guidance
+# constraint (three concentric shells of R_l/3 around the REE, see README.haptics.md); everything
+# else as config/haptics.yaml.
+tick_s: 0.001
+regional:
+  tool_radius_m: 0.010          # the probe sphere; the whole sphere is kept outside the cloud
+  detection_radius_m: 0.020     # R_f beyond the tool surface: kernel radius 30 mm (noise-robust en)
+  clearance_m: 0.001            # RR beyond the tool surface: proxy held 11 mm from the points
+  stiffness_N_per_m: 800.0      # K: 1 mm -> 0.8 N; Geomagic Touch renders ~1.2 N/mm at most
+  damping_N_s_per_m: 2.0        # B, on the HIP velocity into the surface only
+  target_forbidden: true        # paper 000 (Task II reaches the target area, never enters it)
+  max_slide_iterations: 4
+  slide_lift_m: 0.0002
+guidance:
+  method: pff                   # paper 001 robot-centred field: three concentric shells around the REE
+  influence_radius_m: 0.05      # R_l (paper 000)
+  prediction_steps: 5           # N_max (paper 000)
+  gamma_per_m: 100.0            # sigmoid steepness: repulsion decays over ~1/gamma = 10 mm
+  lambda_per_m2: 30.0           # attraction: A_F*lambda = 1.2 N/m, 0.36 N at 0.3 m
+  gain_N_m: 0.04                # A_F: peak repulsion A_F*gamma/4 = 1 N at the surface
+  pff_region_weights: [0.3333333333333333, 0.3333333333333333, 0.3333333333333333]
+device:
+  peak_force_N: 3.3             # Geomagic Touch
+  continuous_force_N: 0.88      # Geomagic Touch
+  continuous_time_constant_s: 1.0
+  smoothing: true               # guidance only; the regional constraint is never delayed
+  guidance_time_constant_s: 0.02
+  guidance_rate_limit_N_per_s: 40.0
+index:
+  backend: pcavr                # pcavr (voxel hash grid), pcl_kdtree, pcl_octree
+  cell_size_m: 0.02
+  octree_resolution_m: 0.02
