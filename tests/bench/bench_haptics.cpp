@@ -7,6 +7,7 @@
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <chrono>
 #include <map>
 #include <memory>
@@ -35,18 +36,26 @@ haptics::HapticsSettings settings_for(const std::string& backend) {
   s.index.backend = backend;
   s.guidance.method = "laff";
   s.guidance.prediction_steps = 5;
+  // Exploration only (defaults are the figures reported): cell size and guidance method.
+  if (const char* c = std::getenv("PCAVR_BENCH_CELL_M")) s.index.cell_size_m = std::atof(c);
+  if (const char* g = std::getenv("PCAVR_BENCH_GUIDANCE")) s.guidance.method = g;
   return s;
 }
 
-// A closed path around and over obstacle 2 (box x 0.05..0.20, y -0.10..0.02, z 0..0.10) and
-// past obstacle 1, 1-3 cm from their faces (within R_l = 5 cm), pressing into the top at times.
-std::vector<Vec3> obstacle_path(int n) {
+// A closed path at 0.4 m/s (0.4 mm per tick, about 3,800 ticks per lap) that stays within R_l = 5 cm of obstacle surfaces:
+// around obstacle 2 (box x 0.05..0.20, y -0.10..0.02, z 0..0.10) 2.5 cm off its walls, pressing
+// onto its top, past obstacle 5 (box x -0.06..0, y 0.06..0.14) 2 cm off, brushing the cylinder
+// (axis (-0.05, 0.22), r 0.04), into the 4 cm gap between the cylinder and obstacle 1 (+x face
+// x = -0.13), down onto the table there, and back.
+std::vector<Vec3> obstacle_path() {
+  const Vec3 A(0.025, -0.04, 0.05), H(0.025, 0.045, 0.06), I(0.02, 0.10, 0.06), J(-0.03, 0.16, 0.06), E(-0.11, 0.20, 0.08);
+  const std::vector<Vec3> wp = {A, {0.125, 0.045, 0.05}, {0.225, -0.04, 0.05}, {0.125, -0.125, 0.05}, A,
+                                {0.125, -0.04, 0.12}, {0.125, -0.04, 0.105}, {0.025, -0.04, 0.08}, H, I, J, E,
+                                {-0.11, 0.20, 0.005}, E, J, I, H, A};
   std::vector<Vec3> p;
-  p.reserve(n);
-  for (int i = 0; i < n; ++i) {
-    const double s = 2 * M_PI * i / n;
-    const Vec3 c(0.125, -0.04, 0.10);
-    p.emplace_back(c + Vec3(0.10 * std::cos(s), 0.08 * std::sin(s), 0.005 + 0.02 * std::sin(3 * s)));
+  for (std::size_t i = 0; i + 1 < wp.size(); ++i) {
+    const int n = std::max(1, static_cast<int>((wp[i + 1] - wp[i]).norm() / 0.0004));
+    for (int k = 0; k < n; ++k) p.push_back(wp[i] + (wp[i + 1] - wp[i]) * (double(k) / n));
   }
   return p;
 }
@@ -68,13 +77,17 @@ void BM_HapticTick(benchmark::State& state, std::string backend) {
   haptics::ConstraintModel model(settings_for(backend));
   model.set_target_labels({4});
   model.update_cloud(c);
-  const auto path = obstacle_path(4000);  // 4 s per lap at 1 kHz
+  const auto path = obstacle_path();
+  // Share of the path within R_l of an obstacle's points (computed once, outside the timing).
+  int near = 0;
+  for (const Vec3& h : path)
+    near += haptics::nearest_distance(model.index(), model.obstacle_mask(), h, 0.05) <= 0.05;
   haptics::ConstraintState st;
   haptics::TickOutput out;
   std::vector<double> us;
   us.reserve(1 << 20);
   std::size_t k = 0;
-  long contacts = 0, predictions = 0;
+  long contacts = 0, predictions = 0, repelled = 0;
   for (auto _ : state) {
     const auto t0 = std::chrono::steady_clock::now();
     haptics::tick(model, st, path[k], out);
@@ -83,15 +96,22 @@ void BM_HapticTick(benchmark::State& state, std::string backend) {
     if (us.size() < us.capacity()) us.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
     contacts += out.in_contact;
     predictions += out.predictions;
+    repelled += out.f_repulsive_N.squaredNorm() > 0;
     k = (k + 1) % path.size();
   }
+  const double ticks = static_cast<double>(us.size());
+  // Statistics over whole laps only, so that every back-end is judged on the same queries.
+  if (us.size() >= path.size()) us.resize(us.size() / path.size() * path.size());
+  state.counters["laps"] = double(us.size()) / double(path.size());
   std::sort(us.begin(), us.end());
   if (!us.empty()) {
     state.counters["tick_median_us"] = us[us.size() / 2];
     state.counters["tick_p99_us"] = us[std::min(us.size() - 1, us.size() * 99 / 100)];
   }
-  state.counters["contact_frac"] = us.empty() ? 0 : double(contacts) / double(us.size());
-  state.counters["pred_per_tick"] = us.empty() ? 0 : double(predictions) / double(us.size());
+  state.counters["contact_frac"] = ticks > 0 ? double(contacts) / ticks : 0;
+  state.counters["pred_per_tick"] = ticks > 0 ? double(predictions) / ticks : 0;
+  state.counters["repel_frac"] = ticks > 0 ? double(repelled) / ticks : 0;
+  state.counters["path_within_Rl"] = double(near) / double(path.size());
 }
 
 void register_all() {
