@@ -27,7 +27,7 @@
   <visual>
     <global offwidth="640" offheight="480"/>
     <map znear="0.01" zfar="20"/>
-    <quality shadowsize="2048"/>
+    <quality shadowsize="2048" offsamples="0"/>
   </visual>
 
   <default>

@@ -1,0 +1,32 @@
+# Synthetic Kinect v1 and the papers' cloud pipeline (src/sensor/frame_pipeline.hpp). SI units.
+kinect:
+  camera: kinect          # MuJoCo camera of the scene
+  width: 640
+  height: 480
+  rate_hz: 30.0
+  noise:
+    enabled: true         # false: clean rendered depth (range limits only)
+    min_range_m: 0.5
+    max_range_m: 4.0
+    quantise: true        # 1/8-px disparity steps, z = b f / d
+    baseline_m: 0.075
+    focal_px: 580.0
+    subpixel: 8.0
+    sigma_a_m: 0.0012     # sigma_z(z) = a + b (z - z0)^2 (Nguyen, Izadi & Lovell 2012)
+    sigma_b_per_m: 0.0019
+    sigma_z0_m: 0.4
+    lateral_sigma_px: 0.8
+    edge_jump_m: 0.05
+    edge_dropout_prob: 0.7
+    grazing_deg: 78.0
+workspace_min_base_m: [-0.6, -0.7, -0.4]   # the papers' workspace (pass-through box)
+workspace_max_base_m: [0.4, 0.4, 0.2]
+median_bin_m: 0.01        # 5x5x5 median: 5x5 px by 5 depth bins of 1 cm
+median_min_support: 5
+self_filter: model        # model (link geometry + margin) | ids (exact, simulation) | none
+self_filter_margin_m: 0.02
+touch_sigma_m: 0.0005     # error of touching the marker centre with the tool (per axis)
+touch_yaw_sigma_deg: 0.0
+refine_marker_with_depth: false
+marker_side_m: 0.100
+marker_id: 0

@@ -1,0 +1,181 @@
+#include "sensor/frame_pipeline.hpp"
+
+#include <algorithm>
+
+#include "core/error.hpp"
+#include "core/yaml.hpp"
+
+namespace pcavr::sensor {
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+PipelineSettings load_pipeline_settings(const std::string& yaml_path) {
+  PipelineSettings s;
+  config::load_into(YamlNode::load_file(yaml_path), s);
+  if (s.kinect.noise.min_range_m >= s.kinect.noise.max_range_m)
+    throw InputError(yaml_path + ": kinect.noise.min_range_m must be below kinect.noise.max_range_m");
+  if ((s.workspace_min_base_m.array() >= s.workspace_max_base_m.array()).any())
+    throw InputError(yaml_path + ": workspace_min_base_m must be below workspace_max_base_m on every axis");
+  return s;
+}
+
+FramePipeline::FramePipeline(const sim::World& world, const PipelineSettings& s)
+    : s_(s), renderer_(world.model(), s.kinect.camera, s.kinect.width, s.kinect.height) {
+  const mjModel* m = world.model();
+  for (int b = 0; b < m->nbody; ++b) {
+    const std::string name = world.body_name(b);
+    if (name.rfind("obstacle_", 0) == 0 || name.rfind("target_", 0) == 0) objects_.push_back(name);
+  }
+}
+
+void FramePipeline::process(sim::World& world, Rng& rng, FrameResult& out) {
+  const mjModel* m = world.model();
+  mjData* d = world.data();
+  using clock = std::chrono::steady_clock;
+  out.warning.clear();
+  out.K = renderer_.intrinsics();
+  const int W = out.K.width, H = out.K.height;
+  const std::size_t N = static_cast<std::size_t>(W) * H;
+
+  auto t0 = clock::now();
+  renderer_.render(m, d, out.clean);
+  out.times.render = seconds_since(t0);
+  t0 = clock::now();
+  cloud::LabelImage geom_id;
+  renderer_.render_segmentation(m, d, geom_id);
+  const cloud::LabelImage body_clean = geom_to_body(m, geom_id);
+  out.times.segmentation_render = seconds_since(t0);
+
+  t0 = clock::now();
+  std::vector<std::int32_t> source;
+  out.noise = apply_kinect_noise(out.clean.depth, out.K, s_.kinect.noise, rng, out.depth, &source);
+  out.body_id.width = W;
+  out.body_id.height = H;
+  out.body_id.id.assign(N, -1);
+  for (std::size_t i = 0; i < N; ++i)
+    if (source[i] >= 0) out.body_id.id[i] = body_clean.id[static_cast<std::size_t>(source[i])];
+  out.times.noise = seconds_since(t0);
+
+  // Registration, paper 000 eq. (1).
+  t0 = clock::now();
+  out.T_base_cam_true = camera_pose_base(m, d, renderer_.camera_id());
+  cloud::MarkerSpec spec;
+  spec.id = s_.marker_id;
+  spec.side_m = s_.marker_side_m;
+  auto det = cloud::detect_marker(out.clean.rgb, out.K, spec);
+  TouchError touch{s_.touch_sigma_m, s_.touch_yaw_sigma_deg * M_PI / 180.0};
+  const Iso3 T_base_marker = measured_marker_pose_base(m, d, touch, rng);
+  out.marker_found = det.has_value();
+  if (det) {
+    if (s_.refine_marker_with_depth) cloud::refine_marker_with_depth(*det, out.depth, out.K, spec);
+    out.T_base_cam_est = cloud::register_camera(det->T_cam_marker, T_base_marker);
+  } else {
+    out.T_base_cam_est = out.T_base_cam_true;
+    out.warning = "marker not detected: the cloud is registered with the true camera pose";
+  }
+  out.registration_error = cloud::pose_error(out.T_base_cam_est, out.T_base_cam_true);
+  out.times.registration = seconds_since(t0);
+
+  // Organised cloud, pass-through, median.
+  t0 = clock::now();
+  cloud::OrganizedCloud org, filt;
+  std::string warn;
+  cloud::depth_to_organized(out.depth, &out.clean.rgb, out.K, org, &warn);
+  if (!warn.empty()) out.warning = warn;
+  out.points_valid = org.valid;
+  out.times.cloud = seconds_since(t0);
+  t0 = clock::now();
+  cloud::WorkspaceBox box{s_.workspace_min_base_m, s_.workspace_max_base_m};
+  out.removed_pass_through = cloud::pass_through(org, out.T_base_cam_est, box);
+  out.removed_median = cloud::median_filter_5x5x5(org, filt, s_.median_bin_m, s_.median_min_support);
+  out.times.filters = seconds_since(t0);
+
+  t0 = clock::now();
+  cloud::Segmentation seg = cloud::segment_by_hue(filt, s_.segmentation);
+  out.labels.width = W;
+  out.labels.height = H;
+  out.labels.id = seg.label;
+  out.times.segmentation = seconds_since(t0);
+
+  t0 = clock::now();
+  std::vector<std::size_t> pix;
+  out.cloud = cloud::to_base_cloud(filt, out.T_base_cam_est, &pix);
+  out.cloud.label.resize(out.cloud.size());
+  std::vector<std::int32_t> true_body(out.cloud.size());
+  for (std::size_t k = 0; k < pix.size(); ++k) {
+    out.cloud.label[k] = seg.label[pix[k]];
+    true_body[k] = out.body_id.id[pix[k]];
+  }
+  out.times.transform = seconds_since(t0);
+
+  // Self-filter both ways; counts from each, the configured one applied.
+  t0 = clock::now();
+  const std::vector<bool>& is_arm = world.arm().is_arm_body;
+  out.robot_points_true = 0;
+  for (std::int32_t b : true_body)
+    if (b >= 0 && static_cast<std::size_t>(b) < is_arm.size() && is_arm[b]) ++out.robot_points_true;
+  std::vector<bool> keep_ids, keep_model;
+  {
+    cloud::PointCloud tmp = out.cloud;
+    out.removed_self_ids = cloud::self_filter_ids(tmp, true_body, is_arm, &keep_ids);
+  }
+  {
+    cloud::PointCloud tmp = out.cloud;
+    out.removed_self_model =
+        cloud::self_filter_model(tmp, arm_primitives(m, d, is_arm, s_.self_filter_margin_m), &keep_model);
+  }
+  std::vector<bool> keep(out.cloud.size(), true);
+  if (s_.self_filter == "model") keep = keep_model;
+  if (s_.self_filter == "ids") keep = keep_ids;
+  out.robot_points_left = 0;
+  std::vector<std::int32_t> body_kept;
+  std::vector<std::size_t> pix_kept;
+  for (std::size_t k = 0; k < keep.size(); ++k) {
+    if (!keep[k]) continue;
+    const std::int32_t b = true_body[k];
+    if (b >= 0 && static_cast<std::size_t>(b) < is_arm.size() && is_arm[b]) ++out.robot_points_left;
+    body_kept.push_back(b);
+    pix_kept.push_back(pix[k]);
+  }
+  cloud::keep_points(out.cloud, keep);
+  out.times.self_filter = seconds_since(t0);
+
+  // Clusters: centroids in the base frame (eq. 14) from the final cloud, names from the truth.
+  out.clusters = seg.clusters;
+  cloud::update_centroids(out.cloud, out.clusters);
+
+  // Per-object IoU over the final cloud's pixels: true body vs best-overlapping cluster.
+  out.objects.clear();
+  for (const std::string& name : objects_) {
+    ObjectTruth o;
+    o.name = name;
+    o.is_target = name.rfind("target_", 0) == 0;
+    const int body = world.body_id(name);
+    o.true_pos_base_m = Vec3(d->xpos[3 * body], d->xpos[3 * body + 1], d->xpos[3 * body + 2]);
+    std::vector<std::size_t> inter(out.clusters.size() + 1, 0), csize(out.clusters.size() + 1, 0);
+    for (std::size_t k = 0; k < out.cloud.size(); ++k) {
+      const std::int32_t l = out.cloud.label[k];
+      if (l > 0) ++csize[l];
+      if (body_kept[k] == body) {
+        ++o.true_pixels;
+        if (l > 0) ++inter[l];
+      }
+    }
+    std::size_t best = 0;
+    for (std::size_t l = 1; l < inter.size(); ++l)
+      if (inter[l] > inter[best]) best = l;
+    if (best > 0 && inter[best] > 0) {
+      o.cluster = static_cast<int>(best) - 1;
+      o.iou = static_cast<double>(inter[best]) / static_cast<double>(o.true_pixels + csize[best] - inter[best]);
+      out.clusters[best - 1].name = name;
+    }
+    out.objects.push_back(o);
+  }
+}
+
+}  // namespace pcavr::sensor

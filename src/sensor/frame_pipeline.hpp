@@ -1,0 +1,111 @@
+#pragma once
+// One synthetic Kinect frame through the papers' cloud pipeline, with ground truth beside it:
+// render (RGB, clean depth, true segmentation) -> Kinect noise -> marker registration (eq. (1))
+// -> organised cloud -> pass-through -> 5x5x5 median -> hue segmentation -> base-frame cloud ->
+// self-filter -> checks against MuJoCo (registration error, per-object IoU, self-filter residual).
+#include <chrono>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "cloud/hue_segmentation.hpp"
+#include "cloud/marker_registration.hpp"
+#include "cloud/organized_cloud.hpp"
+#include "cloud/self_filter.hpp"
+#include "core/config.hpp"
+#include "sensor/ground_truth.hpp"
+#include "sensor/kinect_noise.hpp"
+#include "sensor/renderer.hpp"
+#include "sim/world.hpp"
+
+namespace pcavr::sensor {
+
+struct PipelineSettings {
+  KinectSettings kinect;
+  Vec3 workspace_min_base_m{-0.6, -0.7, -0.4};  // paper workspace (pass-through box)
+  Vec3 workspace_max_base_m{0.4, 0.4, 0.2};
+  double median_bin_m = 0.01;        // depth bin of the 5x5x5 median (window +-2.5 bins)
+  int median_min_support = 5;
+  std::string self_filter = "model";  // which self-filter is applied to the output cloud
+  double self_filter_margin_m = 0.02;  // padding of the arm's link geometry
+  double touch_sigma_m = 0.0;          // error of the simulated marker touch (per axis)
+  double touch_yaw_sigma_deg = 0.0;
+  bool refine_marker_with_depth = false;  // see README.sensor.md: helps without noise, hurts with it
+  double marker_side_m = 0.100;
+  int marker_id = 0;
+  cloud::HueSegmentationSettings segmentation;  // defaults (not in YAML yet)
+
+  template <class V>
+  void visit(V& v) {
+    v("kinect", kinect, "camera and noise model");
+    v("workspace_min_base_m", workspace_min_base_m, "pass-through box minimum, base frame (m)");
+    v("workspace_max_base_m", workspace_max_base_m, "pass-through box maximum, base frame (m)");
+    v("median_bin_m", median_bin_m, "depth bin of the 5x5x5 median filter (m)", config::Range{1e-4, 1.0});
+    v("median_min_support", median_min_support, "neighbours needed to keep a point", config::Range{1, 125});
+    v("self_filter", self_filter, "self-filter applied to the cloud", config::Choices{{"model", "ids", "none"}});
+    v("self_filter_margin_m", self_filter_margin_m, "padding of the arm's link geometry (m)", config::Range{0.0, 0.5});
+    v("touch_sigma_m", touch_sigma_m, "marker touch measurement error per axis (m)", config::Range{0.0, 0.1});
+    v("touch_yaw_sigma_deg", touch_yaw_sigma_deg, "marker touch yaw error (deg)", config::Range{0.0, 10.0});
+    v("refine_marker_with_depth", refine_marker_with_depth, "refine the marker pose with the depth plane");
+    v("marker_side_m", marker_side_m, "marker side incl. border (m)", config::Range{0.001, 2.0});
+    v("marker_id", marker_id, "ArUco id (DICT_4X4_50)", config::Range{0, 49});
+  }
+};
+
+PipelineSettings load_pipeline_settings(const std::string& yaml_path);
+
+struct ObjectTruth {
+  std::string name;      // MuJoCo body name
+  bool is_target = false;
+  int cluster = -1;      // index of the best-matching cluster, -1 none
+  double iou = 0;        // pixels of the filtered cloud: true body vs that cluster
+  std::size_t true_pixels = 0;
+  Vec3 true_pos_base_m = Vec3::Zero();
+};
+
+struct StageTimes {  // wall seconds
+  double render = 0, segmentation_render = 0, noise = 0, registration = 0, cloud = 0, filters = 0,
+         segmentation = 0, transform = 0, self_filter = 0;
+};
+
+struct FrameResult {
+  RenderedFrame clean;               // RGB and clean depth
+  cloud::DepthImage depth;           // noisy depth (clean with noise off)
+  cloud::LabelImage body_id;         // true body per pixel of `depth` (-1 none)
+  cloud::LabelImage labels;          // segmentation label per pixel of the filtered cloud
+  cloud::Intrinsics K;
+  NoiseCounts noise;
+  bool marker_found = false;
+  Iso3 T_base_cam_est = Iso3::Identity();   // by eq. (1)
+  Iso3 T_base_cam_true = Iso3::Identity();  // MuJoCo's camera (optical frame)
+  cloud::PoseError registration_error;
+  cloud::PointCloud cloud;                 // filtered, registered, labelled, base frame
+  std::vector<cloud::Cluster> clusters;    // centroids in the base frame (eq. 14 for targets)
+  std::vector<ObjectTruth> objects;
+  std::size_t points_valid = 0, removed_pass_through = 0, removed_median = 0;
+  std::size_t robot_points_true = 0;       // points of the arm (by true id) before self-filtering
+  std::size_t removed_self_ids = 0, removed_self_model = 0;
+  std::size_t robot_points_left = 0;       // true arm points left after the applied self-filter
+  std::string warning;
+  StageTimes times;
+};
+
+// Renders and processes frames of one world; owns the renderer (and its GL context).
+class FramePipeline {
+ public:
+  FramePipeline(const sim::World& world, const PipelineSettings& s);
+  const cloud::Intrinsics& intrinsics() const { return renderer_.intrinsics(); }
+  const PipelineSettings& settings() const { return s_; }
+
+  // Processes the world's current state (kinematics must be up to date). `rng` drives the
+  // noise and the touch measurement error.
+  void process(sim::World& world, Rng& rng, FrameResult& out);
+
+ private:
+  PipelineSettings s_;
+  OffscreenRenderer renderer_;
+  std::vector<std::string> objects_;  // bodies checked for IoU: obstacle_*, target_*
+};
+
+}  // namespace pcavr::sensor

@@ -1,0 +1,208 @@
+#include "sensor/kinect_noise.hpp"
+
+#include <array>
+#include <cmath>
+#include <cstdint>
+
+namespace pcavr::sensor {
+namespace {
+
+// Unit-variance normal deviates by inverse CDF at 2^16 equiprobable levels (tails to ~4.3 sigma),
+// rescaled to exactly unit variance: 4 deviates per 64-bit draw, cheap enough for 300k pixels.
+struct NormalTable {
+  std::array<float, 65536> v{};
+  NormalTable() {
+    double ss = 0;
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      const double p = (static_cast<double>(i) + 0.5) / static_cast<double>(v.size());
+      // Acklam's rational approximation of the normal quantile, polished by one Newton step.
+      double x = inv_norm(p);
+      const double e = 0.5 * std::erfc(-x / std::sqrt(2.0)) - p;
+      x -= e * std::sqrt(2 * M_PI) * std::exp(0.5 * x * x);
+      v[i] = static_cast<float>(x);
+      ss += x * x;
+    }
+    const double scale = 1.0 / std::sqrt(ss / static_cast<double>(v.size()));
+    for (auto& x : v) x = static_cast<float>(x * scale);
+  }
+  static double inv_norm(double p) {
+    static const double a[] = {-3.969683028665376e+01, 2.209460984245205e+02, -2.759285104469687e+02,
+                               1.383577518672690e+02, -3.066479806614716e+01, 2.506628277459239e+00};
+    static const double b[] = {-5.447609879822406e+01, 1.615858368580409e+02, -1.556989798598866e+02,
+                               6.680131188771972e+01, -1.328068155288572e+01};
+    static const double c[] = {-7.784894002430293e-03, -3.223964580411365e-01, -2.400758277161838e+00,
+                               -2.549732539343734e+00, 4.374664141464968e+00, 2.938163982698783e+00};
+    static const double d[] = {7.784695709041462e-03, 3.224671290700398e-01, 2.445134137142996e+00,
+                               3.754408661907416e+00};
+    const double pl = 0.02425;
+    if (p < pl) {
+      const double q = std::sqrt(-2 * std::log(p));
+      return (((((c[0] * q + c[1]) * q + c[2]) * q + c[3]) * q + c[4]) * q + c[5]) /
+             ((((d[0] * q + d[1]) * q + d[2]) * q + d[3]) * q + 1);
+    }
+    if (p > 1 - pl) return -inv_norm(1 - p);
+    const double q = p - 0.5, r = q * q;
+    return (((((a[0] * r + a[1]) * r + a[2]) * r + a[3]) * r + a[4]) * r + a[5]) * q /
+           (((((b[0] * r + b[1]) * r + b[2]) * r + b[3]) * r + b[4]) * r + 1);
+  }
+};
+
+const NormalTable& normal_table() {
+  static const NormalTable t;
+  return t;
+}
+
+// xoshiro256** (Blackman & Vigna), seeded from the caller's Rng.
+struct FastRng {
+  std::uint64_t s[4];
+  explicit FastRng(std::uint64_t seed) {
+    for (int i = 0; i < 4; ++i) s[i] = mix_seed(seed, static_cast<std::uint64_t>(i));
+  }
+  static std::uint64_t rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
+  std::uint64_t next() {
+    const std::uint64_t r = rotl(s[1] * 5, 7) * 9, t = s[1] << 17;
+    s[2] ^= s[0];
+    s[3] ^= s[1];
+    s[1] ^= s[2];
+    s[0] ^= s[3];
+    s[2] ^= t;
+    s[3] = rotl(s[3], 45);
+    return r;
+  }
+};
+
+// Four normal deviates and one uniform per call, from two 64-bit draws.
+struct Draws {
+  float n[4];
+  float uniform;
+};
+
+inline Draws draw(FastRng& g, const NormalTable& t) {
+  const std::uint64_t a = g.next(), b = g.next();
+  Draws d;
+  for (int k = 0; k < 4; ++k) d.n[k] = t.v[(a >> (16 * k)) & 0xFFFF];
+  d.uniform = static_cast<float>((b >> 40) * (1.0 / 16777216.0));
+  return d;
+}
+
+}  // namespace
+
+double axial_sigma_m(const KinectNoiseSettings& s, double z_m) {
+  const double dz = z_m - s.sigma_z0_m;
+  return s.sigma_a_m + s.sigma_b_per_m * dz * dz;
+}
+
+double disparity_step_m(const KinectNoiseSettings& s, double z_m) {
+  return z_m * z_m / (s.baseline_m * s.focal_px * s.subpixel);
+}
+
+double quantise_depth_m(const KinectNoiseSettings& s, double z_m) {
+  if (!(z_m > 0)) return 0;
+  const double bf = s.baseline_m * s.focal_px;
+  const double d_steps = std::round(bf / z_m * s.subpixel);  // disparity in 1/subpixel px
+  return d_steps > 0 ? bf * s.subpixel / d_steps : 0.0;
+}
+
+NoiseCounts apply_kinect_noise(const cloud::DepthImage& clean, const cloud::Intrinsics& K,
+                               const KinectNoiseSettings& s, Rng& rng, cloud::DepthImage& out,
+                               std::vector<std::int32_t>* source_pixel) {
+  const int W = clean.width, H = clean.height;
+  out.width = W;
+  out.height = H;
+  out.z_m.assign(clean.z_m.size(), 0.0f);
+  NoiseCounts c;
+  if (source_pixel) source_pixel->assign(clean.z_m.size(), -1);
+  const float zmin = static_cast<float>(s.min_range_m), zmax = static_cast<float>(s.max_range_m);
+  auto in_range = [&](float z) { return std::isfinite(z) && z >= zmin && z <= zmax; };
+  const std::uint64_t seed = rng();
+  if (!s.enabled) {
+    for (std::size_t i = 0; i < clean.z_m.size(); ++i) {
+      const float z = clean.z_m[i];
+      if (!(std::isfinite(z) && z > 0)) continue;
+      ++c.valid_in;
+      if (!in_range(z)) {
+        ++c.out_of_range;
+        continue;
+      }
+      out.z_m[i] = z;
+      if (source_pixel) (*source_pixel)[i] = static_cast<std::int32_t>(i);
+      ++c.valid_out;
+    }
+    return c;
+  }
+
+  const NormalTable& table = normal_table();
+  FastRng g(seed);
+  const float edge = static_cast<float>(s.edge_jump_m);
+  const double cos_grazing = std::cos(s.grazing_deg * M_PI / 180.0);
+  const float lat = static_cast<float>(s.lateral_sigma_px);
+  const double bf = s.baseline_m * s.focal_px;
+  auto Z = [&](int u, int v) { return clean.z_m[static_cast<std::size_t>(v) * W + u]; };
+  for (int v = 0; v < H; ++v) {
+    for (int u = 0; u < W; ++u) {
+      const Draws d = draw(g, table);  // drawn for every pixel so the stream does not depend on content
+      const std::size_t i = static_cast<std::size_t>(v) * W + u;
+      const float zc = clean.z_m[i];
+      if (!(std::isfinite(zc) && zc > 0)) continue;
+      ++c.valid_in;
+      // Lateral noise: the reading comes from a jittered pixel (nearest neighbour).
+      const int us = std::clamp(u + static_cast<int>(std::lround(lat * d.n[0])), 0, W - 1);
+      const int vs = std::clamp(v + static_cast<int>(std::lround(lat * d.n[1])), 0, H - 1);
+      const float z = Z(us, vs);
+      if (!(std::isfinite(z) && z > 0)) continue;
+      if (!in_range(z)) {
+        ++c.out_of_range;
+        continue;
+      }
+      // Dropouts at depth discontinuities (the projected pattern is shadowed or split there).
+      if (us > 0 && us < W - 1 && vs > 0 && vs < H - 1) {
+        const float zl = Z(us - 1, vs), zr = Z(us + 1, vs), zu = Z(us, vs - 1), zd = Z(us, vs + 1);
+        const bool is_edge = std::abs(zl - z) > edge || std::abs(zr - z) > edge || std::abs(zu - z) > edge ||
+                             std::abs(zd - z) > edge;
+        if (is_edge && d.uniform < s.edge_dropout_prob) {
+          ++c.edge_dropouts;
+          continue;
+        }
+        // Grazing incidence: angle between the viewing ray and the surface normal from the
+        // central differences of the back-projected neighbours.
+        if (!is_edge) {
+          const Eigen::Vector3d ray((us - K.cx_px) / K.fx_px, (vs - K.cy_px) / K.fy_px, 1.0);
+          const Eigen::Vector3d pl = Eigen::Vector3d((us - 1 - K.cx_px) / K.fx_px, (vs - K.cy_px) / K.fy_px, 1) * zl;
+          const Eigen::Vector3d pr = Eigen::Vector3d((us + 1 - K.cx_px) / K.fx_px, (vs - K.cy_px) / K.fy_px, 1) * zr;
+          const Eigen::Vector3d pu = Eigen::Vector3d((us - K.cx_px) / K.fx_px, (vs - 1 - K.cy_px) / K.fy_px, 1) * zu;
+          const Eigen::Vector3d pd = Eigen::Vector3d((us - K.cx_px) / K.fx_px, (vs + 1 - K.cy_px) / K.fy_px, 1) * zd;
+          const Eigen::Vector3d n = (pr - pl).cross(pd - pu);
+          const double nn = n.norm();
+          if (nn > 0 && std::abs(n.dot(ray)) < cos_grazing * nn * ray.norm()) {
+            ++c.grazing_dropouts;
+            continue;
+          }
+        }
+      }
+      // Axial noise, then disparity quantisation. sigma_z(z) was measured on quantised Kinect
+      // output, so the Gaussian part is sigma_g^2 = sigma_z^2 - step^2/12 and the total matches.
+      const double sz = axial_sigma_m(s, z);
+      double zn = z;
+      if (s.quantise) {
+        const double step = disparity_step_m(s, z);
+        const double sg = std::sqrt(std::max(sz * sz - step * step / 12.0, 0.0));
+        zn += sg * d.n[2];
+        const double dq = std::round(bf / zn * s.subpixel);
+        zn = dq > 0 ? bf * s.subpixel / dq : 0.0;
+      } else {
+        zn += sz * d.n[2];
+      }
+      const float zo = static_cast<float>(zn);
+      if (!in_range(zo)) {
+        ++c.out_of_range;
+        continue;
+      }
+      out.z_m[i] = zo;
+      if (source_pixel) (*source_pixel)[i] = static_cast<std::int32_t>(static_cast<std::size_t>(vs) * W + us);
+      ++c.valid_out;
+    }
+  }
+  return c;
+}
+
+}  // namespace pcavr::sensor

@@ -1,0 +1,150 @@
+#include "sensor/renderer.hpp"
+
+#include <GL/osmesa.h>
+
+#include <cmath>
+#include <vector>
+
+#include "core/error.hpp"
+
+namespace pcavr::sensor {
+
+struct OffscreenRenderer::Gl {
+  OSMesaContext ctx = nullptr;
+  std::vector<unsigned char> buffer;  // OSMesa's own framebuffer (MuJoCo renders to its FBO)
+  mjvScene scn;
+  mjrContext con;
+  mjvCamera cam;
+  mjvOption opt;
+  std::vector<unsigned char> rgb_up;  // bottom-up rows from mjr_readPixels
+  std::vector<float> depth_up;
+};
+
+OffscreenRenderer::OffscreenRenderer(const mjModel* m, const std::string& camera, int width, int height)
+    : gl_(std::make_unique<Gl>()), width_(width), height_(height) {
+  cam_id_ = mj_name2id(m, mjOBJ_CAMERA, camera.c_str());
+  if (cam_id_ < 0) throw InputError("scene has no camera named '" + camera + "'");
+  if (m->vis.global.offwidth < width || m->vis.global.offheight < height)
+    throw InputError("scene's <visual><global offwidth offheight> (" + std::to_string(m->vis.global.offwidth) + "x" +
+                     std::to_string(m->vis.global.offheight) + ") is smaller than the image " + std::to_string(width) +
+                     "x" + std::to_string(height));
+  gl_->ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, nullptr);
+  if (!gl_->ctx) throw RuntimeError("OSMesaCreateContextExt failed: no offscreen rendering context");
+  gl_->buffer.resize(static_cast<std::size_t>(width) * height * 4);
+  make_current();
+  mjv_defaultScene(&gl_->scn);
+  mjr_defaultContext(&gl_->con);
+  mjv_defaultOption(&gl_->opt);
+  mjv_defaultCamera(&gl_->cam);
+  mjv_makeScene(m, &gl_->scn, 2000);
+  mjr_makeContext(m, &gl_->con, mjFONTSCALE_100);
+  mjr_setBuffer(mjFB_OFFSCREEN, &gl_->con);
+  if (gl_->con.currentBuffer != mjFB_OFFSCREEN) throw RuntimeError("MuJoCo offscreen buffer not available");
+  gl_->cam.type = mjCAMERA_FIXED;
+  gl_->cam.fixedcamid = cam_id_;
+  gl_->scn.flags[mjRND_SHADOW] = 0;
+  gl_->scn.flags[mjRND_REFLECTION] = 0;
+  gl_->scn.flags[mjRND_SKYBOX] = 0;
+  gl_->rgb_up.resize(static_cast<std::size_t>(width) * height * 3);
+  gl_->depth_up.resize(static_cast<std::size_t>(width) * height);
+
+  znear_m_ = m->vis.map.znear * m->stat.extent;
+  zfar_m_ = m->vis.map.zfar * m->stat.extent;
+  const double fovy_rad = m->cam_fovy[cam_id_] * M_PI / 180.0;
+  K_.width = width;
+  K_.height = height;
+  K_.fy_px = 0.5 * height / std::tan(0.5 * fovy_rad);
+  K_.fx_px = K_.fy_px;
+  K_.cx_px = 0.5 * (width - 1);
+  K_.cy_px = 0.5 * (height - 1);
+}
+
+OffscreenRenderer::~OffscreenRenderer() {
+  if (!gl_) return;
+  if (gl_->ctx) {
+    make_current();
+    mjr_freeContext(&gl_->con);
+    mjv_freeScene(&gl_->scn);
+    OSMesaDestroyContext(gl_->ctx);
+  }
+}
+
+void OffscreenRenderer::make_current() {
+  if (!OSMesaMakeCurrent(gl_->ctx, gl_->buffer.data(), GL_UNSIGNED_BYTE, width_, height_))
+    throw RuntimeError("OSMesaMakeCurrent failed");
+}
+
+void OffscreenRenderer::update_scene(const mjModel* m, mjData* d) {
+  make_current();
+  mjv_updateScene(m, d, &gl_->opt, nullptr, &gl_->cam, mjCAT_ALL, &gl_->scn);
+}
+
+void OffscreenRenderer::render(const mjModel* m, mjData* d, RenderedFrame& out) {
+  gl_->scn.flags[mjRND_SEGMENT] = 0;
+  gl_->scn.flags[mjRND_IDCOLOR] = 0;
+  update_scene(m, d);
+  const mjrRect vp{0, 0, width_, height_};
+  mjr_render(vp, &gl_->scn, &gl_->con);
+  mjr_readPixels(gl_->rgb_up.data(), gl_->depth_up.data(), vp, &gl_->con);
+
+  out.rgb.width = out.depth.width = width_;
+  out.rgb.height = out.depth.height = height_;
+  out.rgb.rgb.resize(gl_->rgb_up.size());
+  out.depth.z_m.resize(gl_->depth_up.size());
+  const double n = znear_m_, f = zfar_m_;
+  const std::size_t row3 = static_cast<std::size_t>(width_) * 3;
+  for (int v = 0; v < height_; ++v) {
+    const int src = height_ - 1 - v;  // mjr_readPixels rows are bottom-up
+    std::copy_n(gl_->rgb_up.data() + src * row3, row3, out.rgb.rgb.data() + v * row3);
+    const float* dsrc = gl_->depth_up.data() + static_cast<std::size_t>(src) * width_;
+    float* ddst = out.depth.z_m.data() + static_cast<std::size_t>(v) * width_;
+    for (int u = 0; u < width_; ++u) {
+      const double db = dsrc[u];
+      // Depth buffer d -> metric z = n / (1 - d (1 - n/f)); d = 1 is the far plane (no hit).
+      ddst[u] = db >= 1.0 ? 0.0f : static_cast<float>(n / (1.0 - db * (1.0 - n / f)));
+    }
+  }
+}
+
+void OffscreenRenderer::render_segmentation(const mjModel* m, mjData* d, cloud::LabelImage& geom_id) {
+  gl_->scn.flags[mjRND_SEGMENT] = 1;
+  gl_->scn.flags[mjRND_IDCOLOR] = 1;
+  update_scene(m, d);
+  const mjrRect vp{0, 0, width_, height_};
+  mjr_render(vp, &gl_->scn, &gl_->con);
+  mjr_readPixels(gl_->rgb_up.data(), nullptr, vp, &gl_->con);
+  gl_->scn.flags[mjRND_SEGMENT] = 0;
+  gl_->scn.flags[mjRND_IDCOLOR] = 0;
+
+  // segid + 1 -> MuJoCo geom id (or -1 for decor / non-geom objects).
+  std::vector<int> seg_to_geom(static_cast<std::size_t>(gl_->scn.ngeom) + 1, -1);
+  for (int i = 0; i < gl_->scn.ngeom; ++i) {
+    const mjvGeom& g = gl_->scn.geoms[i];
+    if (g.segid >= 0 && g.segid + 1 < static_cast<int>(seg_to_geom.size()) && g.objtype == mjOBJ_GEOM)
+      seg_to_geom[g.segid + 1] = g.objid;
+  }
+  geom_id.width = width_;
+  geom_id.height = height_;
+  geom_id.id.resize(static_cast<std::size_t>(width_) * height_);
+  for (int v = 0; v < height_; ++v) {
+    const unsigned char* src = gl_->rgb_up.data() + static_cast<std::size_t>(height_ - 1 - v) * width_ * 3;
+    for (int u = 0; u < width_; ++u) {
+      const int code = src[3 * u] | (src[3 * u + 1] << 8) | (src[3 * u + 2] << 16);
+      geom_id.id[static_cast<std::size_t>(v) * width_ + u] =
+          code < static_cast<int>(seg_to_geom.size()) ? seg_to_geom[code] : -1;
+    }
+  }
+}
+
+Iso3 camera_pose_base(const mjModel* m, const mjData* d, int camera_id) {
+  (void)m;
+  Mat3 R_mj;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) R_mj(r, c) = d->cam_xmat[9 * camera_id + 3 * r + c];
+  Iso3 T = Iso3::Identity();
+  T.linear() = R_mj * Vec3(1, -1, -1).asDiagonal();
+  T.translation() = Vec3(d->cam_xpos[3 * camera_id], d->cam_xpos[3 * camera_id + 1], d->cam_xpos[3 * camera_id + 2]);
+  return T;
+}
+
+}  // namespace pcavr::sensor

@@ -1,0 +1,58 @@
+#pragma once
+// Headless offscreen renderer of one MuJoCo camera: RGB, metric depth and per-pixel geom ids,
+// through an OSMesa context owned by the renderer (no display, no window). One renderer per
+// thread; the GL context is made current on construction and on every render call.
+#include <memory>
+#include <string>
+
+#include <mujoco/mujoco.h>
+
+#include "cloud/rgbd.hpp"
+#include "core/math.hpp"
+
+namespace pcavr::sensor {
+
+struct RenderedFrame {
+  cloud::RgbImage rgb;        // top row first
+  cloud::DepthImage depth;    // clean metric z (m) along the optical axis; 0 where nothing is hit
+};
+
+class OffscreenRenderer {
+ public:
+  // Builds the GL context for model `m` and camera `camera` (by name), image width x height.
+  // The model's <visual><global offwidth offheight> must be at least that large (InputError
+  // otherwise); a missing camera is an InputError; no OSMesa context is a RuntimeError.
+  OffscreenRenderer(const mjModel* m, const std::string& camera, int width, int height);
+  ~OffscreenRenderer();
+  OffscreenRenderer(const OffscreenRenderer&) = delete;
+  OffscreenRenderer& operator=(const OffscreenRenderer&) = delete;
+
+  // Intrinsics from the camera's fovy and the resolution: fy = (h/2) / tan(fovy/2), fx = fy
+  // (square pixels), principal point at the image centre.
+  const cloud::Intrinsics& intrinsics() const { return K_; }
+  int camera_id() const { return cam_id_; }
+
+  // RGB and clean depth of the current state of `d` (kinematics must be up to date).
+  // Shadows, reflections and skybox are off: a sensor image needs none of them.
+  void render(const mjModel* m, mjData* d, RenderedFrame& out);
+  // Per-pixel MuJoCo geom id (-1: background) by a segmentation render (mjRND_SEGMENT +
+  // mjRND_IDCOLOR, the colour encodes the scene geom's segid + 1).
+  void render_segmentation(const mjModel* m, mjData* d, cloud::LabelImage& geom_id);
+
+ private:
+  void update_scene(const mjModel* m, mjData* d);
+  void make_current();
+
+  struct Gl;
+  std::unique_ptr<Gl> gl_;
+  int cam_id_ = -1;
+  int width_ = 0, height_ = 0;
+  double znear_m_ = 0, zfar_m_ = 0;
+  cloud::Intrinsics K_;
+};
+
+// The camera's true pose in the base (MuJoCo world) frame as the optical frame: x right, y down,
+// z forward (MuJoCo's camera frame looks along -z with y up: R_optical = R_mj diag(1, -1, -1)).
+Iso3 camera_pose_base(const mjModel* m, const mjData* d, int camera_id);
+
+}  // namespace pcavr::sensor

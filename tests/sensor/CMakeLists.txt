@@ -1,0 +1,1 @@
+pcavr_add_module_tests(sensor DEPS pcavr::cloud pcavr::sim)
