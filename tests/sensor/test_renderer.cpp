@@ -1,98 +1,115 @@
-// Offscreen renderer: depth against mj_ray, intrinsics, segmentation ids.
+// Offscreen renderer: depth against mj_ray, intrinsics from fovy, segmentation ids, camera pose.
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <filesystem>
 
-#include "cloud/image_io.hpp"
+#include <algorithm>
+#include <memory>
+
+#include "core/error.hpp"
+#include "sensor/ground_truth.hpp"
 #include "sensor/renderer.hpp"
 #include "sim/world.hpp"
 
 namespace pcavr::sensor {
 namespace {
 
-TEST(Renderer, DepthMatchesMjRay) {
-  sim::World w = sim::World::load("scenes/workcell.xml");
-  w.reset();
-  mj_forward(w.model(), w.data());
-  OffscreenRenderer r(w.model(), "kinect", 640, 480);
-  RenderedFrame f;
-  r.render(w.model(), w.data(), f);
-  auto K = r.intrinsics();
-  if (getenv("DX")) K.cx_px += atof(getenv("DX"));
-  if (getenv("DY")) K.cy_px += atof(getenv("DY"));
-  if (getenv("SF")) { K.fx_px *= atof(getenv("SF")); K.fy_px *= atof(getenv("SF")); }
-  std::cout << "extent " << w.model()->stat.extent << " fy " << K.fy_px << "\n";
-  const Iso3 T = camera_pose_base(w.model(), w.data(), r.camera_id());
-  const mjtByte groups[mjNGROUP] = {1, 1, 1, 0, 0, 0};
-  int n = 0; double maxerr = 0, sum = 0;
-  for (int v = 5; v < 475; v += 10) for (int u = 5; u < 635; u += 10) {
-    const float z = f.depth.at(u, v);
-    bool flat = true;
-    for (int dv = -1; dv <= 1; ++dv) for (int du = -1; du <= 1; ++du) flat &= std::abs(f.depth.at(u + du, v + dv) - z) < 0.01;
-    if (!flat || z < 1.0 || z > 2.0) continue;
-    const Vec3 dir_cam((u - K.cx_px) / K.fx_px, (v - K.cy_px) / K.fy_px, 1.0);
-    const Vec3 dir = T.linear() * dir_cam.normalized();
-    const Vec3 o = T.translation();
-    int geom = -1;
-    const double dist = mj_ray(w.model(), w.data(), o.data(), dir.data(), groups, 1, -1, &geom);
-    ASSERT_GT(dist, 0);
-    const double zr = dist / dir_cam.norm();
-    maxerr = std::max(maxerr, std::abs(zr - z)); sum += std::abs(zr - z); ++n;
+class WorkcellRender : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    world_ = std::make_unique<sim::World>(sim::World::load("scenes/workcell.xml"));
+    world_->reset();
+    mj_forward(world_->model(), world_->data());
+    renderer_ = std::make_unique<OffscreenRenderer>(world_->model(), "kinect", 640, 480);
+    renderer_->render(world_->model(), world_->data(), frame_);
   }
-  std::cout << n << " px, max " << maxerr * 1e3 << " mm mean " << sum / n * 1e3 << "\n";
+  std::unique_ptr<sim::World> world_;
+  std::unique_ptr<OffscreenRenderer> renderer_;
+  RenderedFrame frame_;
+};
+
+TEST_F(WorkcellRender, IntrinsicsFollowFovyAndResolution) {
+  const auto& K = renderer_->intrinsics();
+  const double fovy = world_->model()->cam_fovy[renderer_->camera_id()] * M_PI / 180;
+  EXPECT_NEAR(K.fy_px, 240.0 / std::tan(fovy / 2), 1e-9);
+  EXPECT_NEAR(K.fx_px, K.fy_px, 1e-12);
+  EXPECT_DOUBLE_EQ(K.cx_px, 319.5);
+  EXPECT_DOUBLE_EQ(K.cy_px, 239.5);
+  EXPECT_NEAR(K.fy_px, 579.4, 0.1);  // the scene's fovy 45 deg gives the Kinect's ~580 px
 }
 
-TEST(Renderer, DumpWorkcell) {
+TEST_F(WorkcellRender, CleanDepthMatchesMjRayWithin1mmAt1To2m) {
+  const auto& K = renderer_->intrinsics();
+  const Iso3 T = camera_pose_base(world_->model(), world_->data(), renderer_->camera_id());
+  const mjtByte groups[mjNGROUP] = {1, 1, 1, 0, 0, 0};  // the renderer's default visible groups
+  int n = 0;
+  double max_err = 0;
+  for (int v = 5; v < 475; v += 10)
+    for (int u = 5; u < 635; u += 10) {
+      const float z = frame_.depth.at(u, v);
+      if (z < 1.0 || z > 2.0) continue;
+      // Skip pixels at depth edges, where the pixel's ray and its footprint disagree.
+      bool flat = true;
+      for (int dv = -1; dv <= 1; ++dv)
+        for (int du = -1; du <= 1; ++du) flat &= std::abs(frame_.depth.at(u + du, v + dv) - z) < 0.005;
+      if (!flat) continue;
+      const Vec3 dir_cam((u - K.cx_px) / K.fx_px, (v - K.cy_px) / K.fy_px, 1.0);
+      const Vec3 dir = T.linear() * dir_cam.normalized();
+      int geom = -1;
+      const double dist = mj_ray(world_->model(), world_->data(), T.translation().data(), dir.data(), groups, 1, -1, &geom);
+      ASSERT_GT(dist, 0) << u << "," << v;
+      const double z_ray = dist / dir_cam.norm();
+      max_err = std::max(max_err, std::abs(z_ray - z));
+      EXPECT_NEAR(z, z_ray, 1e-3) << "pixel " << u << "," << v;
+      ++n;
+    }
+  EXPECT_GT(n, 1000);
+  RecordProperty("max_error_mm", std::to_string(1e3 * max_err));
+}
+
+TEST_F(WorkcellRender, SegmentationIdsNameTheGeomSeenAtThePixel) {
+  cloud::LabelImage geom;
+  renderer_->render_segmentation(world_->model(), world_->data(), geom);
+  const mjModel* m = world_->model();
+  const auto& K = renderer_->intrinsics();
+  const Iso3 T = camera_pose_base(m, world_->data(), renderer_->camera_id());
+  const mjtByte groups[mjNGROUP] = {1, 1, 1, 0, 0, 0};
+  int n = 0, agree = 0;
+  for (int v = 4; v < 480; v += 16)
+    for (int u = 4; u < 640; u += 16) {
+      const Vec3 dir_cam((u - K.cx_px) / K.fx_px, (v - K.cy_px) / K.fy_px, 1.0);
+      const Vec3 dir = T.linear() * dir_cam.normalized();
+      int g = -1;
+      mj_ray(m, world_->data(), T.translation().data(), dir.data(), groups, 1, -1, &g);
+      const int id = geom.id[static_cast<std::size_t>(v) * 640 + u];
+      // The marker's textured face and its plate are coplanar: either is right.
+      const bool marker = g >= 0 && id >= 0 && m->geom_bodyid[g] == m->geom_bodyid[id];
+      ++n;
+      agree += (id == g) || marker;
+    }
+  EXPECT_GE(agree, n - 10) << agree << " of " << n;  // a few edge pixels may differ
+  // Every body of interest is seen.
+  const cloud::LabelImage body = geom_to_body(m, geom);
+  for (const char* name : {"obstacle_red", "obstacle_green", "obstacle_blue", "target_T1", "target_T2", "target_T3", "marker"}) {
+    const int b = world_->body_id(name);
+    EXPECT_GT(std::count(body.id.begin(), body.id.end(), b), 200) << name;
+  }
+}
+
+TEST_F(WorkcellRender, CameraPoseIsTheOpticalFrameOfTheMuJoCoCamera) {
+  const Iso3 T = camera_pose_base(world_->model(), world_->data(), renderer_->camera_id());
+  // The scene's camera: x axis ~(0.9992, 0.04, 0), looking down at the table (optical z has -z).
+  EXPECT_NEAR(T.linear().col(0).x(), 0.9992, 1e-3);
+  EXPECT_LT(T.linear().col(2).z(), -0.5);
+  EXPECT_NEAR(T.linear().determinant(), 1.0, 1e-9);
+  EXPECT_NEAR((T.translation() - Vec3(-0.05, -1.55, 0.62)).norm(), 0.0, 1e-9);
+}
+
+TEST(Renderer, MissingCameraIsAnInputError) {
   sim::World w = sim::World::load("scenes/workcell.xml");
-  w.reset();
-  mj_forward(w.model(), w.data());
-  OffscreenRenderer r(w.model(), "kinect", 640, 480);
-  RenderedFrame f;
-  r.render(w.model(), w.data(), f);
-  std::filesystem::create_directories("/tmp/pcavr_probe");
-  cloud::write_rgb_png("/tmp/pcavr_probe/rgb.png", f.rgb);
-  cloud::write_depth_png("/tmp/pcavr_probe/depth.png", f.depth);
-  cloud::LabelImage seg;
-  r.render_segmentation(w.model(), w.data(), seg);
-  cloud::write_label_png("/tmp/pcavr_probe/seg.png", seg);
+  EXPECT_THROW(OffscreenRenderer(w.model(), "no_such_camera", 640, 480), InputError);
+  EXPECT_THROW(OffscreenRenderer(w.model(), "kinect", 1280, 960), InputError);  // beyond offwidth
 }
 
 }  // namespace
 }  // namespace pcavr::sensor
-#include "cloud/marker_registration.hpp"
-#include "sensor/ground_truth.hpp"
-namespace pcavr::sensor {
-TEST(Renderer, ProbeMarker) {
-  char err[1000];
-  mjModel* mm = mj_loadXML(getenv("SCENE") ? getenv("SCENE") : "scenes/workcell.xml", nullptr, err, 1000);
-  ASSERT_TRUE(mm) << err;
-  mjData* dd = mj_makeData(mm);
-  if (mm->nkey) mj_resetDataKeyframe(mm, dd, 0);
-  mj_forward(mm, dd);
-  struct { mjModel* m; mjData* d; mjModel* model() { return m; } mjData* data() { return d; } } w{mm, dd};
-  OffscreenRenderer r(w.model(), "kinect", 640, 480);
-  RenderedFrame f;
-  r.render(w.model(), w.data(), f);
-  auto det = cloud::detect_marker(f.rgb, r.intrinsics(), {});
-  ASSERT_TRUE(det.has_value());
-  const Iso3 T_cam_true = camera_pose_base(w.model(), w.data(), r.camera_id());
-  const Iso3 T_marker = true_marker_pose_base(w.model(), w.data());
-  const Iso3 T_cm_true = T_cam_true.inverse() * T_marker;
-  std::cout << "det R\n" << det->T_cam_marker.linear() << "\n t " << det->T_cam_marker.translation().transpose() << "\n";
-  std::cout << "true R\n" << T_cm_true.linear() << "\n t " << T_cm_true.translation().transpose() << "\n";
-  std::cout << "rel R\n" << T_cm_true.linear().transpose() * det->T_cam_marker.linear() << "\nrms " << det->reprojection_rms_px << "\n";
-  const double h = 0.05; const Vec3 obj[4] = {{-h, h, 0}, {h, h, 0}, {h, -h, 0}, {-h, -h, 0}};
-  const auto& K = r.intrinsics();
-  for (int k = 0; k < 4; ++k) { Vec3 pc = T_cm_true * obj[k]; Eigen::Vector2d uv(K.fx_px * pc.x() / pc.z() + K.cx_px, K.fy_px * pc.y() / pc.z() + K.cy_px);
-    std::cout << det->corners_px[k].transpose() << "  true " << uv.transpose() << "  d " << (det->corners_px[k] - uv).transpose() << "\n"; }
-  {const Iso3 T_est = cloud::register_camera(det->T_cam_marker, T_marker);
-  auto e = cloud::pose_error(T_est, T_cam_true);
-  std::cout << "err " << e.translation_mm << " mm " << e.rotation_deg << " deg\n";}
-  ASSERT_TRUE(cloud::refine_marker_with_depth(*det, f.depth, r.intrinsics(), {}));
-  {const Iso3 T_est = cloud::register_camera(det->T_cam_marker, T_marker);
-  auto e = cloud::pose_error(T_est, T_cam_true);
-  std::cout << "err depth " << e.translation_mm << " mm " << e.rotation_deg << " deg\n";
-  std::cout << "rel R\n" << T_cm_true.linear().transpose() * det->T_cam_marker.linear() << "\n";}
-}
-}

@@ -1,0 +1,139 @@
+// Organised cloud from depth, pass-through and the 5x5x5 median (paper 000, Point cloud pre-filter).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "cloud/organized_cloud.hpp"
+
+namespace pcavr::cloud {
+namespace {
+
+const Intrinsics kK{40, 30, 50.0, 50.0, 19.5, 14.5};
+
+DepthImage flat(float z) {
+  DepthImage d;
+  d.width = kK.width;
+  d.height = kK.height;
+  d.z_m.assign(static_cast<std::size_t>(d.width) * d.height, z);
+  return d;
+}
+
+TEST(OrganizedCloud, BackProjectionInvertsThePinholeProjection) {
+  DepthImage d = flat(1.5f);
+  d.z_m[7 * 40 + 31] = 2.25f;
+  OrganizedCloud c;
+  depth_to_organized(d, nullptr, kK, c);
+  EXPECT_EQ(c.valid, d.z_m.size());
+  for (int v = 0; v < 30; v += 7)
+    for (int u = 0; u < 40; u += 5) {
+      const Eigen::Vector3f p = c.p_cam_m[v * 40 + u];
+      EXPECT_NEAR(kK.fx_px * p.x() / p.z() + kK.cx_px, u, 1e-4);
+      EXPECT_NEAR(kK.fy_px * p.y() / p.z() + kK.cy_px, v, 1e-4);
+      EXPECT_FLOAT_EQ(p.z(), d.at(u, v));
+    }
+}
+
+TEST(OrganizedCloud, AllInvalidDepthGivesEmptyCloudAndAWarning) {
+  DepthImage d = flat(0.0f);
+  OrganizedCloud c;
+  std::string warning;
+  depth_to_organized(d, nullptr, kK, c, &warning);
+  EXPECT_EQ(c.valid, 0u);
+  EXPECT_NE(warning.find("no valid"), std::string::npos);
+  const PointCloud pc = to_base_cloud(c, Eigen::Isometry3d::Identity());
+  EXPECT_TRUE(pc.empty());
+  OrganizedCloud m;
+  EXPECT_EQ(median_filter_5x5x5(c, m), 0u);
+  EXPECT_EQ(m.valid, 0u);
+}
+
+TEST(OrganizedCloud, NaNInfNegativeAndZeroDepthNeverReachTheCloud) {
+  DepthImage d = flat(1.0f);
+  const float bad[] = {0.0f, -1.0f, std::numeric_limits<float>::quiet_NaN(), std::numeric_limits<float>::infinity()};
+  for (std::size_t i = 0; i < d.z_m.size(); i += 3) d.z_m[i] = bad[(i / 3) % 4];
+  OrganizedCloud c, m;
+  depth_to_organized(d, nullptr, kK, c);
+  median_filter_5x5x5(c, m);
+  for (const OrganizedCloud* oc : {&c, &m}) {
+    const PointCloud pc = to_base_cloud(*oc, Eigen::Isometry3d::Identity());
+    EXPECT_GT(pc.size(), 0u);
+    for (const auto& p : pc.p_m) EXPECT_TRUE(p.allFinite() && p.z() > 0);
+  }
+  EXPECT_EQ(c.valid, d.z_m.size() - (d.z_m.size() + 2) / 3);
+}
+
+TEST(OrganizedCloud, MismatchedRgbSizeIsAnInputError) {
+  DepthImage d = flat(1.0f);
+  RgbImage rgb;
+  rgb.width = 10;
+  rgb.height = 10;
+  rgb.rgb.assign(300, 0);
+  OrganizedCloud c;
+  EXPECT_ANY_THROW(depth_to_organized(d, &rgb, kK, c));
+}
+
+TEST(OrganizedCloud, PassThroughKeepsExactlyThePointsInsideTheBaseFrameBox) {
+  DepthImage d = flat(1.0f);
+  for (int v = 0; v < 30; ++v)
+    for (int u = 0; u < 40; ++u) d.z_m[v * 40 + u] = 0.5f + 0.05f * u;
+  OrganizedCloud c;
+  depth_to_organized(d, nullptr, kK, c);
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.translation() = Eigen::Vector3d(0, 0, -1.0);  // base = camera shifted by 1 m along z
+  WorkspaceBox box{{-10, -10, 0.0}, {10, 10, 0.5}};  // keeps camera z in [1.0, 1.5]
+  const std::size_t before = c.valid;
+  const std::size_t removed = pass_through(c, T, box);
+  EXPECT_EQ(before - removed, c.valid);
+  for (std::size_t i = 0; i < c.p_cam_m.size(); ++i) {
+    const float z = d.z_m[i];
+    EXPECT_EQ(c.is_valid(i), z >= 1.0f && z <= 1.5f) << z;
+  }
+}
+
+TEST(OrganizedCloud, MedianRemovesASpikeAndKeepsAStepEdgeSharp) {
+  DepthImage d = flat(1.0f);
+  for (int v = 0; v < 30; ++v)
+    for (int u = 20; u < 40; ++u) d.z_m[v * 40 + u] = 1.3f;  // 0.3 m step at u = 20
+  d.z_m[10 * 40 + 5] = 1.004f;                                // 4 mm bump on the near side
+  d.z_m[12 * 40 + 8] = 1.5f;                                  // isolated outlier
+  OrganizedCloud c, m;
+  depth_to_organized(d, nullptr, kK, c);
+  const std::size_t removed = median_filter_5x5x5(c, m);
+  EXPECT_EQ(removed, 1u);  // the outlier has no support in its 5 depth bins
+  EXPECT_FALSE(m.is_valid(12 * 40 + 8));
+  EXPECT_FLOAT_EQ(m.p_cam_m[10 * 40 + 5].z(), 1.0f);  // the bump is smoothed away
+  for (int v = 0; v < 30; ++v) {
+    EXPECT_FLOAT_EQ(m.p_cam_m[v * 40 + 19].z(), 1.0f);  // no bleeding across the edge
+    EXPECT_FLOAT_EQ(m.p_cam_m[v * 40 + 20].z(), 1.3f);
+  }
+  // Filtered points stay on their own pixel's ray.
+  const Eigen::Vector3f a = c.p_cam_m[10 * 40 + 5], b = m.p_cam_m[10 * 40 + 5];
+  EXPECT_NEAR(a.normalized().dot(b.normalized()), 1.0, 1e-6);
+}
+
+TEST(OrganizedCloud, BaseCloudIsEquationOneTransformOfTheCameraPoints) {
+  DepthImage d = flat(2.0f);
+  OrganizedCloud c;
+  depth_to_organized(d, nullptr, kK, c);
+  // paper 000 eq. (1): p_w = R1 (R2 p + T2) + T1.
+  const Eigen::Matrix3d R2 = Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  const Eigen::Matrix3d R1 = Eigen::AngleAxisd(-1.1, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const Eigen::Vector3d T2(0.1, -0.2, 0.3), T1(1.0, 2.0, -0.5);
+  Eigen::Isometry3d A = Eigen::Isometry3d::Identity(), B = Eigen::Isometry3d::Identity();
+  A.linear() = R2;
+  A.translation() = T2;
+  B.linear() = R1;
+  B.translation() = T1;
+  std::vector<std::size_t> pix;
+  const PointCloud pc = to_base_cloud(c, B * A, &pix);
+  ASSERT_EQ(pc.size(), c.valid);
+  for (std::size_t k = 0; k < pc.size(); k += 97) {
+    const Eigen::Vector3d p = c.p_cam_m[pix[k]].cast<double>();
+    const Eigen::Vector3d expect = R1 * (R2 * p + T2) + T1;
+    EXPECT_LT((pc.p_m[k].cast<double>() - expect).norm(), 1e-5);
+  }
+}
+
+}  // namespace
+}  // namespace pcavr::cloud
