@@ -24,7 +24,7 @@ double bilinear(const cv::Mat& g, double x, double y) {
 }
 
 // Refines the four corners of a dark square by fitting a straight line to each side through
-// sub-pixel edge points (gradient maximum along the side's normal, parabola-interpolated) and
+// sub-pixel edge points (half-level crossings along the side's normal) and
 // intersecting adjacent lines: a side's many edge points fix it far better than one corner.
 bool refine_corners_by_edges(const cv::Mat& gray_f, std::vector<cv::Point2d>& c) {
   struct Line {
@@ -50,20 +50,24 @@ bool refine_corners_by_edges(const cv::Mat& gray_f, std::vector<cv::Point2d>& c)
         ok &= std::isfinite(prof[j]);
       }
       if (!ok) continue;
-      int best = -1;
-      double gbest = 0;
-      for (int j = 1; j + 1 < kN; ++j) {
-        const double g = std::abs(prof[j + 1] - prof[j - 1]);
-        if (g > gbest) {
-          gbest = g;
-          best = j;
+      // The edge is where the profile crosses halfway between the outside (white) and inside
+      // (black) levels: unbiased for any symmetric blur, and for a sharp step between two
+      // pixels too (the gradient maximum of an interpolated step is not).
+      const double outside = (prof[0] + prof[1] + prof[2]) / 3, inside = (prof[kN - 1] + prof[kN - 2] + prof[kN - 3]) / 3;
+      if (outside - inside < 20) continue;
+      const double level = 0.5 * (outside + inside);
+      double best = -1, best_dist = 1e9;
+      for (int j = 0; j + 1 < kN; ++j) {
+        if (prof[j] >= level && prof[j + 1] < level) {
+          const double x = j + (prof[j] - level) / (prof[j] - prof[j + 1]);
+          if (std::abs(x - 12) < best_dist) {
+            best_dist = std::abs(x - 12);
+            best = x;
+          }
         }
       }
-      if (best < 2 || best > kN - 3 || gbest < 10) continue;
-      const double gm = std::abs(prof[best] - prof[best - 2]), g0 = gbest, gp = std::abs(prof[best + 2] - prof[best]);
-      const double den = gm - 2 * g0 + gp;
-      const double off = den != 0 ? 0.5 * (gm - gp) / den : 0.0;
-      pts.push_back(q + (-3.0 + 0.25 * (best + std::clamp(off, -1.0, 1.0))) * n);
+      if (best < 0) continue;
+      pts.push_back(q + (-3.0 + 0.25 * best) * n);
     }
     if (pts.size() < 6) return false;
     Eigen::Vector2d mean = Eigen::Vector2d::Zero();
@@ -97,7 +101,7 @@ std::optional<MarkerDetection> detect_marker(const RgbImage& rgb, const Intrinsi
   cv::cvtColor(img, gray, cv::COLOR_RGB2GRAY);
   const auto dict = cv::aruco::getPredefinedDictionary(static_cast<cv::aruco::PREDEFINED_DICTIONARY_NAME>(spec.dictionary));
   auto params = cv::aruco::DetectorParameters::create();
-  params->cornerRefinementMethod = getenv("PCAVR_CR") ? atoi(getenv("PCAVR_CR")) : cv::aruco::CORNER_REFINE_SUBPIX;
+  params->cornerRefinementMethod = cv::aruco::CORNER_REFINE_SUBPIX;
   params->cornerRefinementWinSize = 4;
   params->cornerRefinementMaxIterations = 100;
   params->cornerRefinementMinAccuracy = 0.001;
@@ -113,7 +117,7 @@ std::optional<MarkerDetection> detect_marker(const RgbImage& rgb, const Intrinsi
   const std::vector<cv::Point3d> obj{{-h, h, 0}, {h, h, 0}, {h, -h, 0}, {-h, -h, 0}};
   std::vector<cv::Point2d> img_pts;
   for (const auto& c : corners[found]) img_pts.emplace_back(c.x, c.y);
-  if (!getenv("PCAVR_NOEDGE")) {
+  {
     cv::Mat gray_f;
     gray.convertTo(gray_f, CV_32F);
     for (int it = 0; it < 3; ++it) refine_corners_by_edges(gray_f, img_pts);

@@ -69,7 +69,8 @@ void FramePipeline::process(sim::World& world, Rng& rng, FrameResult& out) {
   spec.side_m = s_.marker_side_m;
   auto det = cloud::detect_marker(out.clean.rgb, out.K, spec);
   TouchError touch{s_.touch_sigma_m, s_.touch_yaw_sigma_deg * M_PI / 180.0};
-  const Iso3 T_base_marker = measured_marker_pose_base(m, d, touch, rng);
+  if (!T_base_marker_measured_) T_base_marker_measured_ = measured_marker_pose_base(m, d, touch, rng);
+  const Iso3 T_base_marker = *T_base_marker_measured_;
   out.marker_found = det.has_value();
   if (det) {
     if (s_.refine_marker_with_depth) cloud::refine_marker_with_depth(*det, out.depth, out.K, spec);

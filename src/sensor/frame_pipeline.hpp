@@ -31,7 +31,7 @@ struct PipelineSettings {
   double self_filter_margin_m = 0.02;  // padding of the arm's link geometry
   double touch_sigma_m = 0.0;          // error of the simulated marker touch (per axis)
   double touch_yaw_sigma_deg = 0.0;
-  bool refine_marker_with_depth = false;  // see README.sensor.md: helps without noise, hurts with it
+  bool refine_marker_with_depth = false;  // depth-plane refinement: for clean depth only (README.sensor.md)
   double marker_side_m = 0.100;
   int marker_id = 0;
   cloud::HueSegmentationSettings segmentation;  // defaults (not in YAML yet)
@@ -99,13 +99,14 @@ class FramePipeline {
   const PipelineSettings& settings() const { return s_; }
 
   // Processes the world's current state (kinematics must be up to date). `rng` drives the
-  // noise and the touch measurement error.
+  // noise and, on the first frame, the touch measurement error (the marker is measured once).
   void process(sim::World& world, Rng& rng, FrameResult& out);
 
  private:
   PipelineSettings s_;
   OffscreenRenderer renderer_;
   std::vector<std::string> objects_;  // bodies checked for IoU: obstacle_*, target_*
+  std::optional<Iso3> T_base_marker_measured_;  // the touch measurement, taken once
 };
 
 }  // namespace pcavr::sensor

@@ -3,9 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 #include <random>
 
+#include "cloud/pcd_io.hpp"
 #include "sensor/frame_pipeline.hpp"
 
 namespace pcavr::sensor {
@@ -45,24 +47,18 @@ TEST_F(Workcell, RegistrationWithNoiseWithin5mmAndHalfDegree) {
   EXPECT_LE(r.registration_error.rotation_deg, 0.5);
 }
 
-TEST_F(Workcell, RegistrationWithoutNoiseWithin3mmAndQuarterDegree) {
-  PipelineSettings s;
-  s.kinect.noise.enabled = false;
-  s.refine_marker_with_depth = true;
-  const FrameResult r = run(s);
-  ASSERT_TRUE(r.marker_found);
-  std::printf("noise off: %.3f mm, %.4f deg\n", r.registration_error.translation_mm, r.registration_error.rotation_deg);
-  EXPECT_LE(r.registration_error.translation_mm, 3.0);
-  EXPECT_LE(r.registration_error.rotation_deg, 0.25);
-}
-
-// The target (<= 0.5 mm without noise) is not reached: see README.sensor.md.
-TEST_F(Workcell, DISABLED_RegistrationWithoutNoiseWithinHalfMillimetre) {
-  PipelineSettings s;
-  s.kinect.noise.enabled = false;
-  s.refine_marker_with_depth = true;
-  const FrameResult r = run(s);
-  EXPECT_LE(r.registration_error.translation_mm, 0.5);
+TEST_F(Workcell, RegistrationWithoutNoiseWithinHalfMillimetre) {
+  for (bool refine : {false, true}) {
+    PipelineSettings s;
+    s.kinect.noise.enabled = false;
+    s.refine_marker_with_depth = refine;
+    const FrameResult r = run(s);
+    ASSERT_TRUE(r.marker_found);
+    std::printf("noise off, depth refinement %d: %.3f mm, %.4f deg\n", refine, r.registration_error.translation_mm,
+                r.registration_error.rotation_deg);
+    EXPECT_LE(r.registration_error.translation_mm, 0.5);
+    EXPECT_LE(r.registration_error.rotation_deg, 0.05);
+  }
 }
 
 TEST_F(Workcell, SegmentationIoUAtLeast0p9ForEveryObstacleAndTarget) {
@@ -108,6 +104,20 @@ TEST_F(Workcell, ModelSelfFilterLeavesUnderHalfPercentOfRobotPointsInTenSeededPo
   std::printf("robot points %zu, left %zu; removed by ids %zu, by model %zu\n", robot, left, removed_ids, removed_model);
   EXPECT_GT(robot, 10000u);
   EXPECT_LT(static_cast<double>(left), 0.005 * robot);
+}
+
+TEST_F(Workcell, PcdRoundTripOfThePipelineCloudKeepsPointsColoursAndLabels) {
+  PipelineSettings s;
+  const FrameResult r = run(s);
+  ASSERT_GT(r.cloud.size(), 10000u);
+  const std::string path = (std::filesystem::temp_directory_path() / "pcavr_pipeline.pcd").string();
+  cloud::write_pcd(path, r.cloud);
+  const cloud::PointCloud back = cloud::read_pcd(path);
+  ASSERT_EQ(back.size(), r.cloud.size());
+  EXPECT_EQ(back.p_m, r.cloud.p_m);
+  EXPECT_EQ(back.rgb, r.cloud.rgb);
+  EXPECT_EQ(back.label, r.cloud.label);
+  for (const auto& p : back.p_m) ASSERT_TRUE(p.allFinite());
 }
 
 TEST_F(Workcell, SameSeedGivesIdenticalCloud) {
