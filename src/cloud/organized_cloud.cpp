@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <thread>
 
 #include "core/error.hpp"
 
@@ -64,58 +65,88 @@ std::size_t pass_through(OrganizedCloud& cloud, const Eigen::Isometry3d& T_base_
   return removed;
 }
 
-std::size_t median_filter_5x5x5(const OrganizedCloud& in, OrganizedCloud& out, double bin_m, int min_support) {
+namespace {
+
+// Median of z[0..n) (n <= 25, z has room for 32) by ranks: rank_i = #{z_j < z_i} + #{j < i:
+// z_j = z_i}; branch-free fixed-length inner loops the compiler vectorises (faster than
+// nth_element at this size). Even n: the mean of the two middle values.
+inline float median_of(float* z, int n) {
+  for (int k = n; k < 32; ++k) z[k] = std::numeric_limits<float>::infinity();
+  const int lo = (n - 1) / 2, hi = n / 2;
+  float a = 0, b = 0;
+  for (int i = 0; i < n; ++i) {
+    const float zi = z[i];
+    int rank = 0;
+    for (int j = 0; j < 32; ++j) rank += (z[j] < zi) | ((z[j] == zi) & (j < i));
+    if (rank == lo) a = zi;
+    if (rank == hi) b = zi;
+  }
+  return 0.5f * (a + b);
+}
+
+}  // namespace
+
+std::size_t median_filter_5x5x5(const OrganizedCloud& in, OrganizedCloud& out, double bin_m, int min_support,
+                                int threads) {
   const int W = in.width, H = in.height;
+  const std::size_t N = in.p_cam_m.size();
   out.width = W;
   out.height = H;
-  out.p_cam_m.resize(in.p_cam_m.size());
+  out.p_cam_m.resize(N);
   out.rgb = in.rgb;
   out.valid = 0;
+  // A contiguous depth image (NaN for holes) with a 2-pixel NaN border: the 5x5 window needs no
+  // bounds checks and reads 5 short contiguous runs.
+  const int P = W + 4;
+  std::vector<float> zpad;
+  zpad.assign(static_cast<std::size_t>(P) * (H + 4), std::numeric_limits<float>::quiet_NaN());
+  for (int v = 0; v < H; ++v)
+    for (int u = 0; u < W; ++u) zpad[static_cast<std::size_t>(v + 2) * P + u + 2] = in.p_cam_m[static_cast<std::size_t>(v) * W + u].z();
   // Depth window of the 5 bins centred on the point: |z - z_c| <= 2.5 bins.
   const float half = static_cast<float>(2.5 * bin_m);
-  std::size_t removed = 0;
-  float zs[25];
-  for (int v = 0; v < H; ++v) {
-    for (int u = 0; u < W; ++u) {
-      const std::size_t i = static_cast<std::size_t>(v) * W + u;
-      const float zc = in.p_cam_m[i].z();
-      if (std::isnan(zc)) {
-        out.p_cam_m[i] = kNaN3;
-        continue;
-      }
-      int n = 0;
-      for (int dv = -2; dv <= 2; ++dv) {
-        const int vv = v + dv;
-        if (vv < 0 || vv >= H) continue;
-        const Eigen::Vector3f* row = in.p_cam_m.data() + static_cast<std::size_t>(vv) * W;
-        for (int du = -2; du <= 2; ++du) {
-          const int uu = u + du;
-          if (uu < 0 || uu >= W) continue;
-          const float z = row[uu].z();
-          if (std::abs(z - zc) <= half) zs[n++] = z;  // NaN compares false: holes are skipped
+  // Rows [v0, v1); every pixel is independent, so the result does not depend on the split.
+  auto rows = [&](int v0, int v1, std::size_t& removed, std::size_t& valid) {
+    alignas(32) float zs[32];
+    for (int v = v0; v < v1; ++v) {
+      for (int u = 0; u < W; ++u) {
+        const std::size_t i = static_cast<std::size_t>(v) * W + u;
+        const float* c = zpad.data() + static_cast<std::size_t>(v + 2) * P + u + 2;
+        const float zc = *c;
+        if (std::isnan(zc)) {
+          out.p_cam_m[i] = kNaN3;
+          continue;
         }
-      }
-      if (n < min_support) {
-        out.p_cam_m[i] = kNaN3;
-        ++removed;
-        continue;
-      }
-      // Insertion sort of at most 25 values (cheaper than nth_element at this size).
-      for (int a = 1; a < n; ++a) {
-        const float x = zs[a];
-        int b = a - 1;
-        while (b >= 0 && zs[b] > x) {
-          zs[b + 1] = zs[b];
-          --b;
+        int n = 0;
+        for (int dv = -2; dv <= 2; ++dv) {
+          const float* row = c + dv * P;
+          for (int du = -2; du <= 2; ++du) {
+            const float z = row[du];
+            zs[n] = z;
+            n += std::abs(z - zc) <= half;  // NaN compares false: holes are skipped
+          }
         }
-        zs[b + 1] = x;
+        if (n < min_support) {
+          out.p_cam_m[i] = kNaN3;
+          ++removed;
+          continue;
+        }
+        const float zm = median_of(zs, n);
+        out.p_cam_m[i] = in.p_cam_m[i] * (zm / zc);  // along the pixel's own ray
+        ++valid;
       }
-      const float zm = (n % 2) ? zs[n / 2] : 0.5f * (zs[n / 2 - 1] + zs[n / 2]);
-      out.p_cam_m[i] = in.p_cam_m[i] * (zm / zc);  // along the pixel's own ray
-      ++out.valid;
     }
+  };
+  std::size_t removed[2] = {0, 0}, valid[2] = {0, 0};
+  const int split = H / 2;
+  if (threads > 1 && H >= 64) {
+    std::thread worker([&] { rows(split, H, removed[1], valid[1]); });
+    rows(0, split, removed[0], valid[0]);
+    worker.join();
+  } else {
+    rows(0, H, removed[0], valid[0]);
   }
-  return removed;
+  out.valid = valid[0] + valid[1];
+  return removed[0] + removed[1];
 }
 
 PointCloud to_base_cloud(const OrganizedCloud& cloud, const Eigen::Isometry3d& T_base_cam,

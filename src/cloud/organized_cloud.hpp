@@ -46,9 +46,10 @@ std::size_t pass_through(OrganizedCloud& cloud, const Eigen::Isometry3d& T_base_
 // valid point moves along its own ray to the median depth of the valid neighbours inside that
 // window (the window never reaches across a depth edge larger than 2.5 bins, so edges stay sharp);
 // points with fewer than `min_support` such neighbours (including themselves) are removed as
-// outliers. Reads `in`, writes `out` (same size). Returns the points removed.
+// outliers. Reads `in`, writes `out` (same size). Returns the points removed. With threads = 2 the
+// bottom half of the rows runs on a second thread (same result: every pixel is independent).
 std::size_t median_filter_5x5x5(const OrganizedCloud& in, OrganizedCloud& out, double bin_m = 0.01,
-                                int min_support = 5);
+                                int min_support = 5, int threads = 1);
 
 // Dense cloud in the base frame: p_base = T_base_cam p_cam, i.e. paper 000 eq. (1)
 // p_w = R1 (R2 p + T2) + T1 with T_base_cam = (R1, T1) (R2, T2) (see registration.hpp).

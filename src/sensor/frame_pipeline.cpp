@@ -93,7 +93,7 @@ void FramePipeline::process(sim::World& world, Rng& rng, FrameResult& out) {
   t0 = clock::now();
   cloud::WorkspaceBox box{s_.workspace_min_base_m, s_.workspace_max_base_m};
   out.removed_pass_through = cloud::pass_through(org, out.T_base_cam_est, box);
-  out.removed_median = cloud::median_filter_5x5x5(org, filt, s_.median_bin_m, s_.median_min_support);
+  out.removed_median = cloud::median_filter_5x5x5(org, filt, s_.median_bin_m, s_.median_min_support, s_.median_threads);
   out.times.filters = seconds_since(t0);
 
   t0 = clock::now();

@@ -1,5 +1,6 @@
 #include "sensor/kinect_noise.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -138,6 +139,10 @@ NoiseCounts apply_kinect_noise(const cloud::DepthImage& clean, const cloud::Intr
   const float lat = static_cast<float>(s.lateral_sigma_px);
   const double bf = s.baseline_m * s.focal_px;
   auto Z = [&](int u, int v) { return clean.z_m[static_cast<std::size_t>(v) * W + u]; };
+  const float cos2_grazing = static_cast<float>(cos_grazing * cos_grazing);
+  std::vector<float> ax(static_cast<std::size_t>(W)), by(static_cast<std::size_t>(H));
+  for (int u = 0; u < W; ++u) ax[u] = static_cast<float>((u - K.cx_px) / K.fx_px);
+  for (int v = 0; v < H; ++v) by[v] = static_cast<float>((v - K.cy_px) / K.fy_px);
   for (int v = 0; v < H; ++v) {
     for (int u = 0; u < W; ++u) {
       const Draws d = draw(g, table);  // drawn for every pixel so the stream does not depend on content
@@ -146,8 +151,8 @@ NoiseCounts apply_kinect_noise(const cloud::DepthImage& clean, const cloud::Intr
       if (!(std::isfinite(zc) && zc > 0)) continue;
       ++c.valid_in;
       // Lateral noise: the reading comes from a jittered pixel (nearest neighbour).
-      const int us = std::clamp(u + static_cast<int>(std::lround(lat * d.n[0])), 0, W - 1);
-      const int vs = std::clamp(v + static_cast<int>(std::lround(lat * d.n[1])), 0, H - 1);
+      const int us = std::clamp(u + static_cast<int>(std::nearbyint(lat * d.n[0])), 0, W - 1);
+      const int vs = std::clamp(v + static_cast<int>(std::nearbyint(lat * d.n[1])), 0, H - 1);
       const float z = Z(us, vs);
       if (!(std::isfinite(z) && z > 0)) continue;
       if (!in_range(z)) {
@@ -164,16 +169,16 @@ NoiseCounts apply_kinect_noise(const cloud::DepthImage& clean, const cloud::Intr
           continue;
         }
         // Grazing incidence: angle between the viewing ray and the surface normal from the
-        // central differences of the back-projected neighbours.
+        // central differences of the back-projected neighbours, p = (a z, b z, z) with
+        // a = (u - cx) / fx, b = (v - cy) / fy.
         if (!is_edge) {
-          const Eigen::Vector3d ray((us - K.cx_px) / K.fx_px, (vs - K.cy_px) / K.fy_px, 1.0);
-          const Eigen::Vector3d pl = Eigen::Vector3d((us - 1 - K.cx_px) / K.fx_px, (vs - K.cy_px) / K.fy_px, 1) * zl;
-          const Eigen::Vector3d pr = Eigen::Vector3d((us + 1 - K.cx_px) / K.fx_px, (vs - K.cy_px) / K.fy_px, 1) * zr;
-          const Eigen::Vector3d pu = Eigen::Vector3d((us - K.cx_px) / K.fx_px, (vs - 1 - K.cy_px) / K.fy_px, 1) * zu;
-          const Eigen::Vector3d pd = Eigen::Vector3d((us - K.cx_px) / K.fx_px, (vs + 1 - K.cy_px) / K.fy_px, 1) * zd;
-          const Eigen::Vector3d n = (pr - pl).cross(pd - pu);
-          const double nn = n.norm();
-          if (nn > 0 && std::abs(n.dot(ray)) < cos_grazing * nn * ray.norm()) {
+          const float a0 = ax[us], b0 = by[vs];
+          const float dxx = ax[us + 1] * zr - ax[us - 1] * zl, dxy = b0 * (zr - zl), dxz = zr - zl;
+          const float dyx = a0 * (zd - zu), dyy = by[vs + 1] * zd - by[vs - 1] * zu, dyz = zd - zu;
+          const float nx = dxy * dyz - dxz * dyy, ny = dxz * dyx - dxx * dyz, nz = dxx * dyy - dxy * dyx;
+          const float dot = nx * a0 + ny * b0 + nz;
+          const float nn2 = nx * nx + ny * ny + nz * nz, rr2 = a0 * a0 + b0 * b0 + 1.0f;
+          if (nn2 > 0 && dot * dot < cos2_grazing * nn2 * rr2) {
             ++c.grazing_dropouts;
             continue;
           }

@@ -87,21 +87,27 @@ void OffscreenRenderer::render(const mjModel* m, mjData* d, RenderedFrame& out) 
   mjr_render(vp, &gl_->scn, &gl_->con);
   mjr_readPixels(gl_->rgb_up.data(), gl_->depth_up.data(), vp, &gl_->con);
 
-  out.rgb.width = out.depth.width = width_;
-  out.rgb.height = out.depth.height = height_;
+  out.rgb.width = width_;
+  out.rgb.height = height_;
   out.rgb.rgb.resize(gl_->rgb_up.size());
-  out.depth.z_m.resize(gl_->depth_up.size());
-  const double n = znear_m_, f = zfar_m_;
   const std::size_t row3 = static_cast<std::size_t>(width_) * 3;
-  for (int v = 0; v < height_; ++v) {
-    const int src = height_ - 1 - v;  // mjr_readPixels rows are bottom-up
-    std::copy_n(gl_->rgb_up.data() + src * row3, row3, out.rgb.rgb.data() + v * row3);
-    const float* dsrc = gl_->depth_up.data() + static_cast<std::size_t>(src) * width_;
-    float* ddst = out.depth.z_m.data() + static_cast<std::size_t>(v) * width_;
-    for (int u = 0; u < width_; ++u) {
-      const double db = dsrc[u];
-      // Depth buffer d -> metric z = n / (1 - d (1 - n/f)); d = 1 is the far plane (no hit).
-      ddst[u] = db >= 1.0 ? 0.0f : static_cast<float>(n / (1.0 - db * (1.0 - n / f)));
+  for (int v = 0; v < height_; ++v)  // mjr_readPixels rows are bottom-up
+    std::copy_n(gl_->rgb_up.data() + (height_ - 1 - v) * row3, row3, out.rgb.rgb.data() + v * row3);
+  depth_buffer_to_metric(gl_->depth_up.data(), width_, height_, znear_m_, zfar_m_, out.depth);
+}
+
+void depth_buffer_to_metric(const float* bottom_up, int width, int height, double znear_m, double zfar_m,
+                            cloud::DepthImage& out) {
+  out.width = width;
+  out.height = height;
+  out.z_m.resize(static_cast<std::size_t>(width) * height);
+  const double n = znear_m, k = 1.0 - znear_m / zfar_m;
+  for (int v = 0; v < height; ++v) {
+    const float* src = bottom_up + static_cast<std::size_t>(height - 1 - v) * width;
+    float* dst = out.z_m.data() + static_cast<std::size_t>(v) * width;
+    for (int u = 0; u < width; ++u) {
+      const double d = src[u];
+      dst[u] = d >= 1.0 ? 0.0f : static_cast<float>(n / (1.0 - d * k));
     }
   }
 }

@@ -51,6 +51,12 @@ class OffscreenRenderer {
   cloud::Intrinsics K_;
 };
 
+// Depth buffer (bottom-up rows, values in [0, 1]) to metric z along the optical axis (top row
+// first): z = n / (1 - d (1 - n/f)) with n = znear x extent, f = zfar x extent; d = 1 (far plane,
+// nothing hit) gives 0 = no reading.
+void depth_buffer_to_metric(const float* bottom_up, int width, int height, double znear_m, double zfar_m,
+                            cloud::DepthImage& out);
+
 // The camera's true pose in the base (MuJoCo world) frame as the optical frame: x right, y down,
 // z forward (MuJoCo's camera frame looks along -z with y up: R_optical = R_mj diag(1, -1, -1)).
 Iso3 camera_pose_base(const mjModel* m, const mjData* d, int camera_id);

@@ -112,6 +112,20 @@ TEST(OrganizedCloud, MedianRemovesASpikeAndKeepsAStepEdgeSharp) {
   EXPECT_NEAR(a.normalized().dot(b.normalized()), 1.0, 1e-6);
 }
 
+TEST(OrganizedCloud, MedianOnTwoThreadsEqualsOneThread) {
+  DepthImage d;
+  d.width = 64;
+  d.height = 80;
+  for (int i = 0; i < 64 * 80; ++i) d.z_m.push_back(i % 13 == 0 ? 0.0f : 1.0f + 0.001f * ((i * 7919) % 31));
+  const Intrinsics K{64, 80, 60, 60, 31.5, 39.5};
+  OrganizedCloud c, a, b;
+  depth_to_organized(d, nullptr, K, c);
+  EXPECT_EQ(median_filter_5x5x5(c, a, 0.01, 5, 1), median_filter_5x5x5(c, b, 0.01, 5, 2));
+  EXPECT_EQ(a.valid, b.valid);
+  for (std::size_t i = 0; i < a.p_cam_m.size(); ++i)
+    EXPECT_TRUE(a.p_cam_m[i] == b.p_cam_m[i] || (std::isnan(a.p_cam_m[i].z()) && std::isnan(b.p_cam_m[i].z())));
+}
+
 TEST(OrganizedCloud, BaseCloudIsEquationOneTransformOfTheCameraPoints) {
   DepthImage d = flat(2.0f);
   OrganizedCloud c;

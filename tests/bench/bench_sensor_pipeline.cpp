@@ -1,0 +1,132 @@
+// One 640x480 Kinect frame of the shipped work cell through the per-frame pipeline: render +
+// depth conversion + noise + cloud + filters + registration transform (target: median <= 33 ms,
+// the 30 Hz live rate), and each stage on its own. Run from the source root:
+//   build/tests/bench/bench_sensor_pipeline --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+#include <benchmark/benchmark.h>
+
+#include <memory>
+
+#include "cloud/marker_registration.hpp"
+#include "cloud/organized_cloud.hpp"
+#include "sensor/kinect_noise.hpp"
+#include "sensor/ground_truth.hpp"
+#include "sensor/renderer.hpp"
+#include "sim/world.hpp"
+
+namespace pcavr::sensor {
+namespace {
+
+struct Fixture {
+  sim::World world = sim::World::load("scenes/workcell.xml");
+  std::unique_ptr<OffscreenRenderer> renderer;
+  RenderedFrame frame;
+  cloud::DepthImage noisy;
+  cloud::OrganizedCloud org, filt;
+  Iso3 T_base_cam = Iso3::Identity();
+  KinectNoiseSettings noise;
+  cloud::WorkspaceBox box;
+  std::vector<float> depth_buffer;  // bottom-up, for the conversion alone
+  Rng rng = make_rng(1);
+
+  Fixture() {
+    world.reset();
+    mj_forward(world.model(), world.data());
+    renderer = std::make_unique<OffscreenRenderer>(world.model(), "kinect", 640, 480);
+    renderer->render(world.model(), world.data(), frame);
+    const auto det = cloud::detect_marker(frame.rgb, renderer->intrinsics(), {});
+    T_base_cam = det ? cloud::register_camera(det->T_cam_marker, true_marker_pose_base(world.model(), world.data()))
+                     : camera_pose_base(world.model(), world.data(), renderer->camera_id());
+    apply_kinect_noise(frame.depth, renderer->intrinsics(), noise, rng, noisy);
+    cloud::depth_to_organized(noisy, &frame.rgb, renderer->intrinsics(), org);
+    depth_buffer.assign(640 * 480, 0.5f);
+  }
+};
+
+Fixture& fx() {
+  static Fixture f;
+  return f;
+}
+
+void BM_FullFrame(benchmark::State& st) {
+  Fixture& f = fx();
+  for (auto _ : st) {
+    f.renderer->render(f.world.model(), f.world.data(), f.frame);
+    apply_kinect_noise(f.frame.depth, f.renderer->intrinsics(), f.noise, f.rng, f.noisy);
+    cloud::depth_to_organized(f.noisy, &f.frame.rgb, f.renderer->intrinsics(), f.org);
+    cloud::pass_through(f.org, f.T_base_cam, f.box);
+    cloud::median_filter_5x5x5(f.org, f.filt, 0.01, 5, 2);
+    const cloud::PointCloud pc = cloud::to_base_cloud(f.filt, f.T_base_cam);
+    benchmark::DoNotOptimize(pc.p_m.data());
+  }
+}
+
+void BM_Render(benchmark::State& st) {  // GL render + readback + flip + depth conversion
+  Fixture& f = fx();
+  for (auto _ : st) f.renderer->render(f.world.model(), f.world.data(), f.frame);
+}
+
+void BM_DepthConversion(benchmark::State& st) {
+  Fixture& f = fx();
+  cloud::DepthImage out;
+  for (auto _ : st) {
+    depth_buffer_to_metric(f.depth_buffer.data(), 640, 480, 0.024, 48.0, out);
+    benchmark::DoNotOptimize(out.z_m.data());
+  }
+}
+
+void BM_Noise(benchmark::State& st) {
+  Fixture& f = fx();
+  for (auto _ : st) apply_kinect_noise(f.frame.depth, f.renderer->intrinsics(), f.noise, f.rng, f.noisy);
+}
+
+void BM_Cloud(benchmark::State& st) {
+  Fixture& f = fx();
+  for (auto _ : st) cloud::depth_to_organized(f.noisy, &f.frame.rgb, f.renderer->intrinsics(), f.org);
+}
+
+void BM_PassThrough(benchmark::State& st) {
+  Fixture& f = fx();
+  cloud::OrganizedCloud c;
+  for (auto _ : st) {
+    st.PauseTiming();
+    cloud::depth_to_organized(f.noisy, &f.frame.rgb, f.renderer->intrinsics(), c);
+    st.ResumeTiming();
+    cloud::pass_through(c, f.T_base_cam, f.box);
+  }
+}
+
+void BM_Median5x5x5(benchmark::State& st) {
+  Fixture& f = fx();
+  cloud::OrganizedCloud c;
+  cloud::depth_to_organized(f.noisy, &f.frame.rgb, f.renderer->intrinsics(), c);
+  cloud::pass_through(c, f.T_base_cam, f.box);
+  for (auto _ : st) cloud::median_filter_5x5x5(c, f.filt, 0.01, 5, static_cast<int>(st.range(0)));
+}
+
+void BM_RegistrationTransform(benchmark::State& st) {
+  Fixture& f = fx();
+  for (auto _ : st) {
+    const cloud::PointCloud pc = cloud::to_base_cloud(f.filt, f.T_base_cam);
+    benchmark::DoNotOptimize(pc.p_m.data());
+  }
+}
+
+void BM_MarkerDetection(benchmark::State& st) {  // not per frame for a fixed camera; for reference
+  Fixture& f = fx();
+  for (auto _ : st) benchmark::DoNotOptimize(cloud::detect_marker(f.frame.rgb, f.renderer->intrinsics(), {}));
+}
+
+BENCHMARK(BM_FullFrame)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Render)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_DepthConversion)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Noise)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Cloud)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PassThrough)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Median5x5x5)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_RegistrationTransform)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_MarkerDetection)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace pcavr::sensor
+
+BENCHMARK_MAIN();
