@@ -89,6 +89,15 @@ int run_capture(const std::vector<std::string>& argv) {
     throw InputError(out.string() + ": exists and is not an empty folder (choose a new --out)");
   const fs::path tmp = out.string() + ".partial-" + std::to_string(::getpid());
   fs::remove_all(tmp);
+  // A failure part-way removes the temporary folder: nothing half-written is left.
+  struct Cleanup {
+    fs::path dir;
+    bool armed = true;
+    ~Cleanup() {
+      std::error_code ec;
+      if (armed) fs::remove_all(dir, ec);
+    }
+  } cleanup{tmp};
   for (const char* sub : {"rgb", "depth", "depth_clean", "labels", "clouds"}) make_output_dir(tmp / sub);
 
   sim::World world = sim::World::load(scene);
@@ -216,6 +225,7 @@ int run_capture(const std::vector<std::string>& argv) {
 
   if (fs::exists(out)) fs::remove(out);  // an empty folder
   fs::rename(tmp, out);
+  cleanup.armed = false;
 
   std::printf("dataset        %s (%ld frame%s, TUM RGB-D layout + clouds/*.pcd)\n", out.string().c_str(), frames, frames == 1 ? "" : "s");
   std::printf("intrinsics     fx %.2f fy %.2f cx %.2f cy %.2f px (%dx%d)\n", K.fx_px, K.fy_px, K.cx_px, K.cy_px, K.width, K.height);
