@@ -31,3 +31,12 @@ touch_yaw_sigma_deg: 0.0
 refine_marker_with_depth: false
 marker_side_m: 0.100
 marker_id: 0
+segmentation:             # paper 000: hue (HSV) classes; yellow targets, the others obstacles
+  classes: [red, green, blue, yellow]
+  hue_deg: [0, 120, 235, 55]
+  tolerance_deg: [15, 20, 20, 10]
+  target_classes: [yellow]
+  min_saturation: 0.55    # the brown table (0.39), grey arm and white plate carry no class
+  min_value: 0.08
+  connect_m: 0.015
+  min_points: 30

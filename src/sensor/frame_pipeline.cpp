@@ -14,6 +14,29 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 
 }  // namespace
 
+cloud::HueSegmentationSettings SegmentationSettings::to_cloud(const std::string& where) const {
+  if (hue_deg.size() != classes.size() || tolerance_deg.size() != classes.size())
+    throw InputError(where + ": segmentation.classes, hue_deg and tolerance_deg must have the same length (" +
+                     std::to_string(classes.size()) + ", " + std::to_string(hue_deg.size()) + ", " +
+                     std::to_string(tolerance_deg.size()) + ")");
+  cloud::HueSegmentationSettings s;
+  s.classes.clear();
+  for (std::size_t k = 0; k < classes.size(); ++k) {
+    if (!(hue_deg[k] >= 0 && hue_deg[k] < 360) || !(tolerance_deg[k] > 0 && tolerance_deg[k] <= 180))
+      throw InputError(where + ": segmentation class '" + classes[k] + "': expected hue in [0, 360) and tolerance in (0, 180] deg");
+    const bool target = std::find(target_classes.begin(), target_classes.end(), classes[k]) != target_classes.end();
+    s.classes.push_back({classes[k], hue_deg[k], tolerance_deg[k], target});
+  }
+  for (const auto& t : target_classes)
+    if (std::find(classes.begin(), classes.end(), t) == classes.end())
+      throw InputError(where + ": segmentation.target_classes names '" + t + "', which is not in segmentation.classes");
+  s.min_saturation = min_saturation;
+  s.min_value = min_value;
+  s.connect_m = connect_m;
+  s.min_points = min_points;
+  return s;
+}
+
 PipelineSettings load_pipeline_settings(const std::string& yaml_path) {
   PipelineSettings s;
   config::load_into(YamlNode::load_file(yaml_path), s);
@@ -21,11 +44,13 @@ PipelineSettings load_pipeline_settings(const std::string& yaml_path) {
     throw InputError(yaml_path + ": kinect.noise.min_range_m must be below kinect.noise.max_range_m");
   if ((s.workspace_min_base_m.array() >= s.workspace_max_base_m.array()).any())
     throw InputError(yaml_path + ": workspace_min_base_m must be below workspace_max_base_m on every axis");
+  s.segmentation.to_cloud(yaml_path);  // validates
   return s;
 }
 
 FramePipeline::FramePipeline(const sim::World& world, const PipelineSettings& s)
-    : s_(s), renderer_(world.model(), s.kinect.camera, s.kinect.width, s.kinect.height) {
+    : s_(s), seg_(s.segmentation.to_cloud("pipeline settings")),
+      renderer_(world.model(), s.kinect.camera, s.kinect.width, s.kinect.height) {
   const mjModel* m = world.model();
   for (int b = 0; b < m->nbody; ++b) {
     const std::string name = world.body_name(b);
@@ -97,7 +122,7 @@ void FramePipeline::process(sim::World& world, Rng& rng, FrameResult& out) {
   out.times.filters = seconds_since(t0);
 
   t0 = clock::now();
-  cloud::Segmentation seg = cloud::segment_by_hue(filt, s_.segmentation);
+  cloud::Segmentation seg = cloud::segment_by_hue(filt, seg_);
   out.labels.width = W;
   out.labels.height = H;
   out.labels.id = seg.label;

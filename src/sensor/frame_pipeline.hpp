@@ -21,6 +21,32 @@
 
 namespace pcavr::sensor {
 
+// Hue classes in YAML as parallel lists (paper 000: obstacles by colour, the target by colour).
+struct SegmentationSettings {
+  std::vector<std::string> classes{"red", "green", "blue", "yellow"};
+  std::vector<double> hue_deg{0, 120, 235, 55};
+  std::vector<double> tolerance_deg{15, 20, 20, 10};
+  std::vector<std::string> target_classes{"yellow"};
+  double min_saturation = 0.55;
+  double min_value = 0.08;
+  double connect_m = 0.015;
+  int min_points = 30;
+
+  template <class V>
+  void visit(V& v) {
+    v("classes", classes, "hue class names");
+    v("hue_deg", hue_deg, "class centre hues (deg), one per class");
+    v("tolerance_deg", tolerance_deg, "half-widths of the hue classes (deg), one per class");
+    v("target_classes", target_classes, "classes that are targets (the others are obstacles)");
+    v("min_saturation", min_saturation, "pixels below have no class (table, floor, arm)", config::Range{0.0, 1.0});
+    v("min_value", min_value, "pixels darker than this have no class", config::Range{0.0, 1.0});
+    v("connect_m", connect_m, "3-D gap that still joins neighbouring pixels (m)", config::Range{1e-4, 1.0});
+    v("min_points", min_points, "smaller clusters are dropped", config::Range{1, 1000000});
+  }
+  // InputError (naming `where`) when the lists differ in length or a target is not a class.
+  cloud::HueSegmentationSettings to_cloud(const std::string& where) const;
+};
+
 struct PipelineSettings {
   KinectSettings kinect;
   Vec3 workspace_min_base_m{-0.6, -0.7, -0.4};  // paper workspace (pass-through box)
@@ -35,7 +61,7 @@ struct PipelineSettings {
   bool refine_marker_with_depth = false;  // depth-plane refinement: for clean depth only (README.sensor.md)
   double marker_side_m = 0.100;
   int marker_id = 0;
-  cloud::HueSegmentationSettings segmentation;  // defaults (not in YAML yet)
+  SegmentationSettings segmentation;
 
   template <class V>
   void visit(V& v) {
@@ -52,6 +78,7 @@ struct PipelineSettings {
     v("refine_marker_with_depth", refine_marker_with_depth, "refine the marker pose with the depth plane");
     v("marker_side_m", marker_side_m, "marker side incl. border (m)", config::Range{0.001, 2.0});
     v("marker_id", marker_id, "ArUco id (DICT_4X4_50)", config::Range{0, 49});
+    v("segmentation", segmentation, "hue segmentation");
   }
 };
 
@@ -106,6 +133,7 @@ class FramePipeline {
 
  private:
   PipelineSettings s_;
+  cloud::HueSegmentationSettings seg_;
   OffscreenRenderer renderer_;
   std::vector<std::string> objects_;  // bodies checked for IoU: obstacle_*, target_*
   std::optional<Iso3> T_base_marker_measured_;  // the touch measurement, taken once
