@@ -7,6 +7,13 @@
 
 #include "core/error.hpp"
 
+#if defined(__SANITIZE_ADDRESS__)
+// libOSMesa (Mesa 22) keeps the framebuffer it creates in OSMesaMakeCurrent on a process-wide
+// list that is never freed (a few hundred bytes per context). LeakSanitizer would fail every
+// rendering test under PCAVR_SANITIZE for a leak that is not ours; only that library is excused.
+extern "C" __attribute__((weak)) const char* __lsan_default_suppressions() { return "leak:libOSMesa.so\n"; }
+#endif
+
 namespace pcavr::sensor {
 
 struct OffscreenRenderer::Gl {
@@ -65,6 +72,7 @@ OffscreenRenderer::~OffscreenRenderer() {
     make_current();
     mjr_freeContext(&gl_->con);
     mjv_freeScene(&gl_->scn);
+    OSMesaMakeCurrent(nullptr, nullptr, GL_UNSIGNED_BYTE, 0, 0);  // release before destroying
     OSMesaDestroyContext(gl_->ctx);
   }
 }
