@@ -78,7 +78,7 @@ void FramePipeline::process(sim::World& world, Rng& rng, FrameResult& out) {
 
   t0 = clock::now();
   std::vector<std::int32_t> source;
-  out.noise = apply_kinect_noise(out.clean.depth, out.K, s_.kinect.noise, rng, out.depth, &source);
+  out.noise = apply_kinect_noise(out.clean.depth, out.K, s_.kinect.noise, rng, out.depth, &source, s_.threads);
   out.body_id.width = W;
   out.body_id.height = H;
   out.body_id.id.assign(N, -1);
@@ -118,7 +118,7 @@ void FramePipeline::process(sim::World& world, Rng& rng, FrameResult& out) {
   t0 = clock::now();
   cloud::WorkspaceBox box{s_.workspace_min_base_m, s_.workspace_max_base_m};
   out.removed_pass_through = cloud::pass_through(org, out.T_base_cam_est, box);
-  out.removed_median = cloud::median_filter_5x5x5(org, filt, s_.median_bin_m, s_.median_min_support, s_.median_threads);
+  out.removed_median = cloud::median_filter_5x5x5(org, filt, s_.median_bin_m, s_.median_min_support, s_.threads);
   out.times.filters = seconds_since(t0);
 
   t0 = clock::now();

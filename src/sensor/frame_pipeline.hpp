@@ -53,7 +53,7 @@ struct PipelineSettings {
   Vec3 workspace_max_base_m{0.4, 0.4, 0.2};
   double median_bin_m = 0.01;        // depth bin of the 5x5x5 median (window +-2.5 bins)
   int median_min_support = 5;
-  int median_threads = 2;            // rows split over this many threads (same result)
+  int threads = 2;                   // noise and median rows split over threads (same result)
   std::string self_filter = "model";  // which self-filter is applied to the output cloud
   double self_filter_margin_m = 0.02;  // padding of the arm's link geometry
   double touch_sigma_m = 0.0;          // error of the simulated marker touch (per axis)
@@ -70,7 +70,7 @@ struct PipelineSettings {
     v("workspace_max_base_m", workspace_max_base_m, "pass-through box maximum, base frame (m)");
     v("median_bin_m", median_bin_m, "depth bin of the 5x5x5 median filter (m)", config::Range{1e-4, 1.0});
     v("median_min_support", median_min_support, "neighbours needed to keep a point", config::Range{1, 25});
-    v("median_threads", median_threads, "threads of the median filter (1 or 2; same result)", config::Range{1, 2});
+    v("threads", threads, "threads of the noise model and the median (1 or 2; same result)", config::Range{1, 2});
     v("self_filter", self_filter, "self-filter applied to the cloud", config::Choices{{"model", "ids", "none"}});
     v("self_filter_margin_m", self_filter_margin_m, "padding of the arm's link geometry (m)", config::Range{0.0, 0.5});
     v("touch_sigma_m", touch_sigma_m, "marker touch measurement error per axis (m)", config::Range{0.0, 0.1});

@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <thread>
 
 namespace pcavr::sensor {
 namespace {
@@ -106,7 +107,7 @@ double quantise_depth_m(const KinectNoiseSettings& s, double z_m) {
 
 NoiseCounts apply_kinect_noise(const cloud::DepthImage& clean, const cloud::Intrinsics& K,
                                const KinectNoiseSettings& s, Rng& rng, cloud::DepthImage& out,
-                               std::vector<std::int32_t>* source_pixel) {
+                               std::vector<std::int32_t>* source_pixel, int threads) {
   const int W = clean.width, H = clean.height;
   out.width = W;
   out.height = H;
@@ -133,7 +134,6 @@ NoiseCounts apply_kinect_noise(const cloud::DepthImage& clean, const cloud::Intr
   }
 
   const NormalTable& table = normal_table();
-  FastRng g(seed);
   const float edge = static_cast<float>(s.edge_jump_m);
   const double cos_grazing = std::cos(s.grazing_deg * M_PI / 180.0);
   const float lat = static_cast<float>(s.lateral_sigma_px);
@@ -143,7 +143,11 @@ NoiseCounts apply_kinect_noise(const cloud::DepthImage& clean, const cloud::Intr
   std::vector<float> ax(static_cast<std::size_t>(W)), by(static_cast<std::size_t>(H));
   for (int u = 0; u < W; ++u) ax[u] = static_cast<float>((u - K.cx_px) / K.fx_px);
   for (int v = 0; v < H; ++v) by[v] = static_cast<float>((v - K.cy_px) / K.fy_px);
-  for (int v = 0; v < H; ++v) {
+  // Rows [v0, v1) into counts c. Each row has its own generator stream (seed, row), so the
+  // result does not depend on how rows are split between threads.
+  auto rows = [&](int v0, int v1, NoiseCounts& c) {
+  for (int v = v0; v < v1; ++v) {
+    FastRng g(mix_seed(seed, static_cast<std::uint64_t>(v)));
     for (int u = 0; u < W; ++u) {
       const Draws d = draw(g, table);  // drawn for every pixel so the stream does not depend on content
       const std::size_t i = static_cast<std::size_t>(v) * W + u;
@@ -206,6 +210,20 @@ NoiseCounts apply_kinect_noise(const cloud::DepthImage& clean, const cloud::Intr
       if (source_pixel) (*source_pixel)[i] = static_cast<std::int32_t>(static_cast<std::size_t>(vs) * W + us);
       ++c.valid_out;
     }
+  }
+  };
+  if (threads > 1 && H >= 64) {
+    NoiseCounts c2;
+    std::thread worker([&] { rows(H / 2, H, c2); });
+    rows(0, H / 2, c);
+    worker.join();
+    c.valid_in += c2.valid_in;
+    c.out_of_range += c2.out_of_range;
+    c.edge_dropouts += c2.edge_dropouts;
+    c.grazing_dropouts += c2.grazing_dropouts;
+    c.valid_out += c2.valid_out;
+  } else {
+    rows(0, H, c);
   }
   return c;
 }

@@ -35,9 +35,10 @@ struct NoiseCounts {
 // is the clean depth with only the range limits applied. `rng` is advanced by one draw (the
 // per-pixel noise comes from a fast generator seeded by that draw). `source_pixel` (optional)
 // receives per pixel the index of the clean pixel its reading came from (lateral noise), -1 for
-// no reading, so ground-truth labels can follow the depth.
+// no reading, so ground-truth labels can follow the depth. With threads = 2 the bottom half of
+// the rows runs on a second thread; every row has its own stream, so the result is the same.
 NoiseCounts apply_kinect_noise(const cloud::DepthImage& clean, const cloud::Intrinsics& K,
                                const KinectNoiseSettings& s, Rng& rng, cloud::DepthImage& out,
-                               std::vector<std::int32_t>* source_pixel = nullptr);
+                               std::vector<std::int32_t>* source_pixel = nullptr, int threads = 1);
 
 }  // namespace pcavr::sensor

@@ -51,7 +51,7 @@ void BM_FullFrame(benchmark::State& st) {
   Fixture& f = fx();
   for (auto _ : st) {
     f.renderer->render(f.world.model(), f.world.data(), f.frame);
-    apply_kinect_noise(f.frame.depth, f.renderer->intrinsics(), f.noise, f.rng, f.noisy);
+    apply_kinect_noise(f.frame.depth, f.renderer->intrinsics(), f.noise, f.rng, f.noisy, nullptr, 2);
     cloud::depth_to_organized(f.noisy, &f.frame.rgb, f.renderer->intrinsics(), f.org);
     cloud::pass_through(f.org, f.T_base_cam, f.box);
     cloud::median_filter_5x5x5(f.org, f.filt, 0.01, 5, 2);
@@ -76,7 +76,8 @@ void BM_DepthConversion(benchmark::State& st) {
 
 void BM_Noise(benchmark::State& st) {
   Fixture& f = fx();
-  for (auto _ : st) apply_kinect_noise(f.frame.depth, f.renderer->intrinsics(), f.noise, f.rng, f.noisy);
+  for (auto _ : st)
+    apply_kinect_noise(f.frame.depth, f.renderer->intrinsics(), f.noise, f.rng, f.noisy, nullptr, static_cast<int>(st.range(0)));
 }
 
 void BM_Cloud(benchmark::State& st) {
@@ -119,7 +120,7 @@ void BM_MarkerDetection(benchmark::State& st) {  // not per frame for a fixed ca
 BENCHMARK(BM_FullFrame)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Render)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_DepthConversion)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_Noise)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Noise)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Cloud)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PassThrough)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Median5x5x5)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);

@@ -125,6 +125,21 @@ TEST(KinectNoise, SameSeedGivesIdenticalNoiseDifferentSeedDoesNot) {
   EXPECT_NE(a.z_m, c.z_m);
 }
 
+TEST(KinectNoise, TwoThreadsGiveTheSameImageAsOne) {
+  cloud::Intrinsics K{64, 96, 58, 58, 31.5, 47.5};
+  const cloud::DepthImage clean = ramp(64, 96);
+  KinectNoiseSettings s;
+  cloud::DepthImage a, b;
+  std::vector<std::int32_t> sa, sb;
+  Rng r1 = make_rng(9), r2 = make_rng(9);
+  const NoiseCounts ca = apply_kinect_noise(clean, K, s, r1, a, &sa, 1);
+  const NoiseCounts cb = apply_kinect_noise(clean, K, s, r2, b, &sb, 2);
+  EXPECT_EQ(a.z_m, b.z_m);
+  EXPECT_EQ(sa, sb);
+  EXPECT_EQ(ca.valid_out, cb.valid_out);
+  EXPECT_EQ(ca.edge_dropouts, cb.edge_dropouts);
+}
+
 TEST(KinectNoise, DepthEdgesDropOut) {
   cloud::Intrinsics K{64, 48, 58, 58, 31.5, 23.5};
   cloud::DepthImage clean;
