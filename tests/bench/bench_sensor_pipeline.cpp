@@ -47,14 +47,15 @@ Fixture& fx() {
   return f;
 }
 
-void BM_FullFrame(benchmark::State& st) {
+void BM_FullFrame(benchmark::State& st) {  // Arg: threads of the noise and the median
   Fixture& f = fx();
+  const int threads = static_cast<int>(st.range(0));
   for (auto _ : st) {
     f.renderer->render(f.world.model(), f.world.data(), f.frame);
-    apply_kinect_noise(f.frame.depth, f.renderer->intrinsics(), f.noise, f.rng, f.noisy, nullptr, 2);
+    apply_kinect_noise(f.frame.depth, f.renderer->intrinsics(), f.noise, f.rng, f.noisy, nullptr, threads);
     cloud::depth_to_organized(f.noisy, &f.frame.rgb, f.renderer->intrinsics(), f.org);
     cloud::pass_through(f.org, f.T_base_cam, f.box);
-    cloud::median_filter_5x5x5(f.org, f.filt, 0.01, 5, 2);
+    cloud::median_filter_5x5x5(f.org, f.filt, 0.01, 5, threads);
     const cloud::PointCloud pc = cloud::to_base_cloud(f.filt, f.T_base_cam);
     benchmark::DoNotOptimize(pc.p_m.data());
   }
@@ -117,7 +118,7 @@ void BM_MarkerDetection(benchmark::State& st) {  // not per frame for a fixed ca
   for (auto _ : st) benchmark::DoNotOptimize(cloud::detect_marker(f.frame.rgb, f.renderer->intrinsics(), {}));
 }
 
-BENCHMARK(BM_FullFrame)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FullFrame)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Render)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_DepthConversion)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Noise)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
