@@ -68,18 +68,20 @@ std::size_t pass_through(OrganizedCloud& cloud, const Eigen::Isometry3d& T_base_
 namespace {
 
 // Median of z[0..n) (n <= 25, z has room for 32) by ranks: rank_i = #{z_j < z_i} + #{j < i:
-// z_j = z_i}; branch-free fixed-length inner loops the compiler vectorises (faster than
-// nth_element at this size). Even n: the mean of the two middle values.
+// z_j = z_i}; branch-free inner loops the compiler vectorises (faster than nth_element at
+// this size). Even n: the mean of the two middle values.
 inline float median_of(float* z, int n) {
   for (int k = n; k < 32; ++k) z[k] = std::numeric_limits<float>::infinity();
   const int lo = (n - 1) / 2, hi = n / 2;
   float a = 0, b = 0;
   for (int i = 0; i < n; ++i) {
     const float zi = z[i];
+    // Ties are broken by index: values before i count when equal too.
     int rank = 0;
-    for (int j = 0; j < 32; ++j) rank += (z[j] < zi) | ((z[j] == zi) & (j < i));
-    if (rank == lo) a = zi;
-    if (rank == hi) b = zi;
+    for (int j = 0; j < i; ++j) rank += z[j] <= zi;
+    for (int j = i + 1; j < 32; ++j) rank += z[j] < zi;
+    a = rank == lo ? zi : a;
+    b = rank == hi ? zi : b;
   }
   return 0.5f * (a + b);
 }
