@@ -144,6 +144,13 @@ int run_capture(const std::vector<std::string>& argv) {
     jf["marker_found"] = r.marker_found;
     jf["registration_error_mm"] = r.registration_error.translation_mm;
     jf["registration_error_deg"] = r.registration_error.rotation_deg;
+    Json jn = Json::object();
+    jn["valid_in"] = r.noise.valid_in;
+    jn["out_of_range"] = r.noise.out_of_range;
+    jn["edge_dropouts"] = r.noise.edge_dropouts;
+    jn["grazing_dropouts"] = r.noise.grazing_dropouts;
+    jn["valid_out"] = r.noise.valid_out;
+    jf["noise"] = jn;
     jf["points_valid"] = r.points_valid;
     jf["removed_pass_through"] = r.removed_pass_through;
     jf["removed_median"] = r.removed_median;
