@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <memory>
 
+#include "cloud/marker_registration.hpp"
 #include "core/error.hpp"
 #include "sensor/ground_truth.hpp"
 #include "sensor/renderer.hpp"
@@ -103,6 +104,37 @@ TEST_F(WorkcellRender, CameraPoseIsTheOpticalFrameOfTheMuJoCoCamera) {
   EXPECT_LT(T.linear().col(2).z(), -0.5);
   EXPECT_NEAR(T.linear().determinant(), 1.0, 1e-9);
   EXPECT_NEAR((T.translation() - Vec3(-0.05, -1.55, 0.62)).norm(), 0.0, 1e-9);
+}
+
+TEST(Renderer, MarkerCornersAndPoseMatchTheTruthOnATiltedView) {
+  char err[1000] = "";
+  mjModel* m = mj_loadXML("tests/sensor/scenes/marker_tilted.xml", nullptr, err, sizeof err);
+  ASSERT_NE(m, nullptr) << err;
+  mjData* d = mj_makeData(m);
+  mj_forward(m, d);
+  {
+    OffscreenRenderer r(m, "kinect", 640, 480);
+    RenderedFrame f;
+    r.render(m, d, f);
+    const auto det = cloud::detect_marker(f.rgb, r.intrinsics(), {});
+    ASSERT_TRUE(det.has_value());
+    const Iso3 T_base_cam = camera_pose_base(m, d, r.camera_id());
+    const Iso3 T_base_marker = true_marker_pose_base(m, d);
+    const Iso3 T_cam_marker = T_base_cam.inverse() * T_base_marker;
+    const auto& K = r.intrinsics();
+    const double h = 0.05;
+    const Vec3 corners[4] = {{-h, h, 0}, {h, h, 0}, {h, -h, 0}, {-h, -h, 0}};
+    for (int k = 0; k < 4; ++k) {
+      const Vec3 p = T_cam_marker * corners[k];
+      const Eigen::Vector2d uv(K.fx_px * p.x() / p.z() + K.cx_px, K.fy_px * p.y() / p.z() + K.cy_px);
+      EXPECT_LT((det->corners_px[k] - uv).norm(), 0.1) << "corner " << k;
+    }
+    const cloud::PoseError e = cloud::pose_error(cloud::register_camera(det->T_cam_marker, T_base_marker), T_base_cam);
+    EXPECT_LT(e.translation_mm, 1.0);
+    EXPECT_LT(e.rotation_deg, 0.05);
+  }
+  mj_deleteData(d);
+  mj_deleteModel(m);
 }
 
 TEST(Renderer, MissingCameraIsAnInputError) {

@@ -1,4 +1,5 @@
-<mujoco model="marker_topdown">
+<!-- The ArUco plate alone, seen at about 50 deg from 1.15 m (registration test). -->
+<mujoco model="marker_tilted">
   <compiler angle="radian" texturedir="../../../scenes/textures"/>
   <size njmax="500" nconmax="100"/>
   <visual><global offwidth="640" offheight="480"/><map znear="0.01" zfar="20"/><quality offsamples="0"/></visual>
@@ -14,6 +15,6 @@
       <geom name="marker_face" contype="0" conaffinity="0" type="plane" pos="0 0 0.00105" size="0.07 0.07 0.01" material="aruco"/>
       <site name="marker_centre" pos="0 0 0.001" size="0.005"/>
     </body>
-    <camera name="kinect" pos="0 0 0.7" xyaxes="1 0 0 0 1 0" fovy="45"/>
+    <camera name="kinect" pos="0.03 -0.9 0.75" xyaxes="1 0 0 0 0.64 0.77" fovy="45"/>
   </worldbody>
 </mujoco>
