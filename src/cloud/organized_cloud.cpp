@@ -1,0 +1,176 @@
+#include "cloud/organized_cloud.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <thread>
+
+#include "core/error.hpp"
+
+namespace pcavr::cloud {
+
+namespace {
+const Eigen::Vector3f kNaN3 = Eigen::Vector3f::Constant(std::numeric_limits<float>::quiet_NaN());
+}
+
+void depth_to_organized(const DepthImage& depth, const RgbImage* rgb, const Intrinsics& K, OrganizedCloud& out,
+                        std::string* warning) {
+  if (depth.z_m.size() != static_cast<std::size_t>(depth.width) * depth.height)
+    throw InputError("depth image: " + std::to_string(depth.z_m.size()) + " values for " +
+                     std::to_string(depth.width) + "x" + std::to_string(depth.height) + " pixels");
+  if (rgb && (rgb->width != depth.width || rgb->height != depth.height))
+    throw InputError("RGB image " + std::to_string(rgb->width) + "x" + std::to_string(rgb->height) +
+                     " does not match depth image " + std::to_string(depth.width) + "x" + std::to_string(depth.height));
+  const int W = depth.width, H = depth.height;
+  out.width = W;
+  out.height = H;
+  out.p_cam_m.resize(depth.z_m.size());
+  out.rgb.assign(rgb ? depth.z_m.size() : 0, 0u);
+  out.valid = 0;
+  const float ifx = static_cast<float>(1.0 / K.fx_px), ify = static_cast<float>(1.0 / K.fy_px);
+  const float cx = static_cast<float>(K.cx_px), cy = static_cast<float>(K.cy_px);
+  for (int v = 0; v < H; ++v) {
+    for (int u = 0; u < W; ++u) {
+      const std::size_t i = static_cast<std::size_t>(v) * W + u;
+      const float z = depth.z_m[i];
+      if (!(std::isfinite(z) && z > 0)) {
+        out.p_cam_m[i] = kNaN3;
+        continue;
+      }
+      out.p_cam_m[i] = Eigen::Vector3f((u - cx) * ifx * z, (v - cy) * ify * z, z);
+      ++out.valid;
+      if (rgb) {
+        const std::uint8_t* c = rgb->rgb.data() + 3 * i;
+        out.rgb[i] = (std::uint32_t{c[0]} << 16) | (std::uint32_t{c[1]} << 8) | c[2];
+      }
+    }
+  }
+  if (out.valid == 0 && warning)
+    *warning = "depth image has no valid reading (all pixels zero, NaN or out of range): the cloud is empty";
+}
+
+std::size_t pass_through(OrganizedCloud& cloud, const Eigen::Isometry3d& T_base_cam, const WorkspaceBox& box) {
+  const Eigen::Isometry3f T = T_base_cam.cast<float>();
+  const Eigen::Vector3f lo = box.min_base_m.cast<float>(), hi = box.max_base_m.cast<float>();
+  std::size_t removed = 0;
+  for (std::size_t i = 0; i < cloud.p_cam_m.size(); ++i) {
+    if (!cloud.is_valid(i)) continue;
+    const Eigen::Vector3f p = T * cloud.p_cam_m[i];
+    if ((p.array() < lo.array()).any() || (p.array() > hi.array()).any()) {
+      cloud.p_cam_m[i] = kNaN3;
+      ++removed;
+    }
+  }
+  cloud.valid -= removed;
+  return removed;
+}
+
+namespace {
+
+// Median of z[0..n) (n <= 25, z has room for 32) by ranks: rank_i = #{z_j < z_i} + #{j < i:
+// z_j = z_i}; branch-free inner loops the compiler vectorises (faster than nth_element at
+// this size). Even n: the mean of the two middle values.
+inline float median_of(float* z, int n) {
+  for (int k = n; k < 32; ++k) z[k] = std::numeric_limits<float>::infinity();
+  const int lo = (n - 1) / 2, hi = n / 2;
+  float a = 0, b = 0;
+  for (int i = 0; i < n; ++i) {
+    const float zi = z[i];
+    // Ties are broken by index: values before i count when equal too.
+    int rank = 0;
+    for (int j = 0; j < i; ++j) rank += z[j] <= zi;
+    for (int j = i + 1; j < 32; ++j) rank += z[j] < zi;
+    a = rank == lo ? zi : a;
+    b = rank == hi ? zi : b;
+  }
+  return 0.5f * (a + b);
+}
+
+}  // namespace
+
+std::size_t median_filter_5x5x5(const OrganizedCloud& in, OrganizedCloud& out, double bin_m, int min_support,
+                                int threads) {
+  const int W = in.width, H = in.height;
+  const std::size_t N = in.p_cam_m.size();
+  out.width = W;
+  out.height = H;
+  out.p_cam_m.resize(N);
+  out.rgb = in.rgb;
+  out.valid = 0;
+  // A contiguous depth image (NaN for holes) with a 2-pixel NaN border: the 5x5 window needs no
+  // bounds checks and reads 5 short contiguous runs.
+  const int P = W + 4;
+  std::vector<float> zpad;
+  zpad.assign(static_cast<std::size_t>(P) * (H + 4), std::numeric_limits<float>::quiet_NaN());
+  for (int v = 0; v < H; ++v)
+    for (int u = 0; u < W; ++u) zpad[static_cast<std::size_t>(v + 2) * P + u + 2] = in.p_cam_m[static_cast<std::size_t>(v) * W + u].z();
+  // Depth window of the 5 bins centred on the point: |z - z_c| <= 2.5 bins.
+  const float half = static_cast<float>(2.5 * bin_m);
+  // Rows [v0, v1); every pixel is independent, so the result does not depend on the split.
+  auto rows = [&](int v0, int v1, std::size_t& removed, std::size_t& valid) {
+    alignas(32) float zs[32];
+    for (int v = v0; v < v1; ++v) {
+      for (int u = 0; u < W; ++u) {
+        const std::size_t i = static_cast<std::size_t>(v) * W + u;
+        const float* c = zpad.data() + static_cast<std::size_t>(v + 2) * P + u + 2;
+        const float zc = *c;
+        if (std::isnan(zc)) {
+          out.p_cam_m[i] = kNaN3;
+          continue;
+        }
+        int n = 0;
+        for (int dv = -2; dv <= 2; ++dv) {
+          const float* row = c + dv * P;
+          for (int du = -2; du <= 2; ++du) {
+            const float z = row[du];
+            zs[n] = z;
+            n += std::abs(z - zc) <= half;  // NaN compares false: holes are skipped
+          }
+        }
+        if (n < min_support) {
+          out.p_cam_m[i] = kNaN3;
+          ++removed;
+          continue;
+        }
+        const float zm = median_of(zs, n);
+        out.p_cam_m[i] = in.p_cam_m[i] * (zm / zc);  // along the pixel's own ray
+        ++valid;
+      }
+    }
+  };
+  std::size_t removed[2] = {0, 0}, valid[2] = {0, 0};
+  const int split = H / 2;
+  if (threads > 1 && H >= 64) {
+    std::thread worker([&] { rows(split, H, removed[1], valid[1]); });
+    rows(0, split, removed[0], valid[0]);
+    worker.join();
+  } else {
+    rows(0, H, removed[0], valid[0]);
+  }
+  out.valid = valid[0] + valid[1];
+  return removed[0] + removed[1];
+}
+
+PointCloud to_base_cloud(const OrganizedCloud& cloud, const Eigen::Isometry3d& T_base_cam,
+                         std::vector<std::size_t>* pixel_index) {
+  PointCloud out;
+  out.frame = "base";
+  out.p_m.reserve(cloud.valid);
+  if (!cloud.rgb.empty()) out.rgb.reserve(cloud.valid);
+  if (pixel_index) {
+    pixel_index->clear();
+    pixel_index->reserve(cloud.valid);
+  }
+  const Eigen::Isometry3f T = T_base_cam.cast<float>();
+  for (std::size_t i = 0; i < cloud.p_cam_m.size(); ++i) {
+    if (!cloud.is_valid(i)) continue;
+    const Eigen::Vector3f p = T * cloud.p_cam_m[i];
+    if (!p.allFinite()) continue;
+    out.p_m.push_back(p);
+    if (!cloud.rgb.empty()) out.rgb.push_back(cloud.rgb[i]);
+    if (pixel_index) pixel_index->push_back(i);
+  }
+  return out;
+}
+
+}  // namespace pcavr::cloud

@@ -1,0 +1,147 @@
+// Offscreen renderer: depth against mj_ray, intrinsics from fovy, segmentation ids, camera pose.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include <algorithm>
+#include <memory>
+
+#include "cloud/marker_registration.hpp"
+#include "core/error.hpp"
+#include "sensor/ground_truth.hpp"
+#include "sensor/renderer.hpp"
+#include "sim/world.hpp"
+
+namespace pcavr::sensor {
+namespace {
+
+class WorkcellRender : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    world_ = std::make_unique<sim::World>(sim::World::load("scenes/workcell.xml"));
+    world_->reset();
+    mj_forward(world_->model(), world_->data());
+    renderer_ = std::make_unique<OffscreenRenderer>(world_->model(), "kinect", 640, 480);
+    renderer_->render(world_->model(), world_->data(), frame_);
+  }
+  std::unique_ptr<sim::World> world_;
+  std::unique_ptr<OffscreenRenderer> renderer_;
+  RenderedFrame frame_;
+};
+
+TEST_F(WorkcellRender, IntrinsicsFollowFovyAndResolution) {
+  const auto& K = renderer_->intrinsics();
+  const double fovy = world_->model()->cam_fovy[renderer_->camera_id()] * M_PI / 180;
+  EXPECT_NEAR(K.fy_px, 240.0 / std::tan(fovy / 2), 1e-9);
+  EXPECT_NEAR(K.fx_px, K.fy_px, 1e-12);
+  EXPECT_DOUBLE_EQ(K.cx_px, 319.5);
+  EXPECT_DOUBLE_EQ(K.cy_px, 239.5);
+  EXPECT_NEAR(K.fy_px, 579.4, 0.1);  // the scene's fovy 45 deg gives the Kinect's ~580 px
+}
+
+TEST_F(WorkcellRender, CleanDepthMatchesMjRayWithin1mmAt1To2m) {
+  const auto& K = renderer_->intrinsics();
+  const Iso3 T = camera_pose_base(world_->model(), world_->data(), renderer_->camera_id());
+  const mjtByte groups[mjNGROUP] = {1, 1, 1, 0, 0, 0};  // the renderer's default visible groups
+  int n = 0;
+  double max_err = 0;
+  for (int v = 5; v < 475; v += 10)
+    for (int u = 5; u < 635; u += 10) {
+      const float z = frame_.depth.at(u, v);
+      if (z < 1.0 || z > 2.0) continue;
+      // Skip pixels at depth edges, where the pixel's ray and its footprint disagree.
+      bool flat = true;
+      for (int dv = -1; dv <= 1; ++dv)
+        for (int du = -1; du <= 1; ++du) flat &= std::abs(frame_.depth.at(u + du, v + dv) - z) < 0.005;
+      if (!flat) continue;
+      const Vec3 dir_cam((u - K.cx_px) / K.fx_px, (v - K.cy_px) / K.fy_px, 1.0);
+      const Vec3 dir = T.linear() * dir_cam.normalized();
+      int geom = -1;
+      const double dist = mj_ray(world_->model(), world_->data(), T.translation().data(), dir.data(), groups, 1, -1, &geom);
+      ASSERT_GT(dist, 0) << u << "," << v;
+      const double z_ray = dist / dir_cam.norm();
+      max_err = std::max(max_err, std::abs(z_ray - z));
+      EXPECT_NEAR(z, z_ray, 1e-3) << "pixel " << u << "," << v;
+      ++n;
+    }
+  EXPECT_GT(n, 1000);
+  RecordProperty("max_error_mm", std::to_string(1e3 * max_err));
+}
+
+TEST_F(WorkcellRender, SegmentationIdsNameTheGeomSeenAtThePixel) {
+  cloud::LabelImage geom;
+  renderer_->render_segmentation(world_->model(), world_->data(), geom);
+  const mjModel* m = world_->model();
+  const auto& K = renderer_->intrinsics();
+  const Iso3 T = camera_pose_base(m, world_->data(), renderer_->camera_id());
+  const mjtByte groups[mjNGROUP] = {1, 1, 1, 0, 0, 0};
+  int n = 0, agree = 0;
+  for (int v = 4; v < 480; v += 16)
+    for (int u = 4; u < 640; u += 16) {
+      const Vec3 dir_cam((u - K.cx_px) / K.fx_px, (v - K.cy_px) / K.fy_px, 1.0);
+      const Vec3 dir = T.linear() * dir_cam.normalized();
+      int g = -1;
+      mj_ray(m, world_->data(), T.translation().data(), dir.data(), groups, 1, -1, &g);
+      const int id = geom.id[static_cast<std::size_t>(v) * 640 + u];
+      // The marker's textured face and its plate are coplanar: either is right.
+      const bool marker = g >= 0 && id >= 0 && m->geom_bodyid[g] == m->geom_bodyid[id];
+      ++n;
+      agree += (id == g) || marker;
+    }
+  EXPECT_GE(agree, n - 10) << agree << " of " << n;  // a few edge pixels may differ
+  // Every body of interest is seen.
+  const cloud::LabelImage body = geom_to_body(m, geom);
+  for (const char* name : {"obstacle_red", "obstacle_green", "obstacle_blue", "target_T1", "target_T2", "target_T3", "marker"}) {
+    const int b = world_->body_id(name);
+    EXPECT_GT(std::count(body.id.begin(), body.id.end(), b), 200) << name;
+  }
+}
+
+TEST_F(WorkcellRender, CameraPoseIsTheOpticalFrameOfTheMuJoCoCamera) {
+  const Iso3 T = camera_pose_base(world_->model(), world_->data(), renderer_->camera_id());
+  // The scene's camera: x axis ~(0.9992, 0.04, 0), looking down at the table (optical z has -z).
+  EXPECT_NEAR(T.linear().col(0).x(), 0.9992, 1e-3);
+  EXPECT_LT(T.linear().col(2).z(), -0.5);
+  EXPECT_NEAR(T.linear().determinant(), 1.0, 1e-9);
+  EXPECT_NEAR((T.translation() - Vec3(-0.05, -1.55, 0.62)).norm(), 0.0, 1e-9);
+}
+
+TEST(Renderer, MarkerCornersAndPoseMatchTheTruthOnATiltedView) {
+  char err[1000] = "";
+  mjModel* m = mj_loadXML("tests/sensor/scenes/marker_tilted.xml", nullptr, err, sizeof err);
+  ASSERT_NE(m, nullptr) << err;
+  mjData* d = mj_makeData(m);
+  mj_forward(m, d);
+  {
+    OffscreenRenderer r(m, "kinect", 640, 480);
+    RenderedFrame f;
+    r.render(m, d, f);
+    const auto det = cloud::detect_marker(f.rgb, r.intrinsics(), {});
+    ASSERT_TRUE(det.has_value());
+    const Iso3 T_base_cam = camera_pose_base(m, d, r.camera_id());
+    const Iso3 T_base_marker = true_marker_pose_base(m, d);
+    const Iso3 T_cam_marker = T_base_cam.inverse() * T_base_marker;
+    const auto& K = r.intrinsics();
+    const double h = 0.05;
+    const Vec3 corners[4] = {{-h, h, 0}, {h, h, 0}, {h, -h, 0}, {-h, -h, 0}};
+    for (int k = 0; k < 4; ++k) {
+      const Vec3 p = T_cam_marker * corners[k];
+      const Eigen::Vector2d uv(K.fx_px * p.x() / p.z() + K.cx_px, K.fy_px * p.y() / p.z() + K.cy_px);
+      EXPECT_LT((det->corners_px[k] - uv).norm(), 0.1) << "corner " << k;
+    }
+    const cloud::PoseError e = cloud::pose_error(cloud::register_camera(det->T_cam_marker, T_base_marker), T_base_cam);
+    EXPECT_LT(e.translation_mm, 1.0);
+    EXPECT_LT(e.rotation_deg, 0.05);
+  }
+  mj_deleteData(d);
+  mj_deleteModel(m);
+}
+
+TEST(Renderer, MissingCameraIsAnInputError) {
+  sim::World w = sim::World::load("scenes/workcell.xml");
+  EXPECT_THROW(OffscreenRenderer(w.model(), "no_such_camera", 640, 480), InputError);
+  EXPECT_THROW(OffscreenRenderer(w.model(), "kinect", 1280, 960), InputError);  // beyond offwidth
+}
+
+}  // namespace
+}  // namespace pcavr::sensor
