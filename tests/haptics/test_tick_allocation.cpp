@@ -13,6 +13,10 @@ thread_local bool g_guard = false;
 thread_local long g_allocations = 0;
 }  // namespace
 
+// The replacements pair malloc with free; GCC cannot see that through the inlined
+// new-expression and warns of a mismatch that is not there.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
 void* operator new(std::size_t n) {
   if (g_guard) ++g_allocations;
   if (void* p = std::malloc(n ? n : 1)) return p;
@@ -23,6 +27,7 @@ void operator delete(void* p) noexcept { std::free(p); }
 void operator delete[](void* p) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+#pragma GCC diagnostic pop
 
 namespace pcavr::haptics {
 namespace {
