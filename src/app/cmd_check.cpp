@@ -11,6 +11,7 @@
 #include "teleop/expect.hpp"
 #include "teleop/loop.hpp"
 #include "teleop/outputs.hpp"
+#include "teleop/study_summary.hpp"
 
 namespace pcavr::app {
 namespace {
@@ -35,13 +36,27 @@ std::vector<std::string> scenario_files(const std::vector<std::string>& inputs) 
 }
 
 int run_check(const std::vector<std::string>& argv) {
-  const Args args(argv, {{"junit", true}, {"set", true, true}});
+  const Args args(argv, {{"junit", true}, {"set", true, true}, {"study", true, true}});
   std::vector<std::string> inputs = args.positional();
-  if (inputs.empty()) inputs.push_back("config/scenarios");
+  const auto studies = args.values("study");
+  if (inputs.empty() && studies.empty()) inputs.push_back("config/scenarios");
   const auto files = scenario_files(inputs);
-  if (files.empty()) throw InputError("no scenario files found");
+  if (files.empty() && studies.empty()) throw InputError("no scenario files found");
   std::vector<teleop::ScenarioCheck> checks;
   bool bad_input = false;
+  // Finished studies: DIR/summary.csv against the expect: block of DIR/study.yaml.
+  for (const auto& dir : studies) {
+    const auto t0 = std::chrono::steady_clock::now();
+    teleop::ScenarioCheck c = teleop::check_study(dir);
+    c.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    bad_input = bad_input || !c.error.empty();
+    std::string text;
+    for (const auto& l : c.lines)
+      text += (text.empty() ? "" : "; ") + l.metric + " " + l.measured + " " + l.bound + (l.pass ? "" : " FAILED");
+    if (!c.error.empty()) text = "error: " + c.error;
+    std::printf("%s %s: %s\n", c.pass() ? "PASS" : "FAIL", c.name.c_str(), text.c_str());
+    checks.push_back(c);
+  }
   for (const auto& f : files) {
     teleop::ScenarioCheck c;
     c.file = f;
@@ -75,10 +90,13 @@ int run_check(const std::vector<std::string>& argv) {
 }
 
 PCAVR_COMMAND("check", "run scenarios and check their expect: blocks (pass/fail, JUnit XML)",
-              "usage: pcavr check [SCENARIO.yaml|DIR ...] [--junit FILE] [--set key.path=value ...]\n\n"
+              "usage: pcavr check [SCENARIO.yaml|DIR ...] [--study STUDY_DIR ...] [--junit FILE] [--set key.path=value ...]\n\n"
               "Runs every scenario (default: config/scenarios) and prints one line per scenario, PASS\n"
               "or FAIL, with each measured metric against its bound. Exit code 1 when any expectation\n"
-              "fails, 2 when a scenario file is bad. --junit writes JUnit XML for CI systems.",
+              "fails, 2 when a scenario file is bad. --junit writes JUnit XML for CI systems.\n"
+              "--study DIR (repeatable) holds a finished study's DIR/summary.csv to the expect: block of its\n"
+              "study file (DIR/study.yaml, as run), e.g. reach.II.T1.time_reduction_pct: {min: 50}; with only\n"
+              "--study given, no scenarios run.",
               run_check);
 
 }  // namespace

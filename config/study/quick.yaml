@@ -1,0 +1,36 @@
+# A quick study for a first look and for CI: 2 simulated operators (1 experienced, 1 novice),
+# 1 repetition, Task II to T1..T3 and Task I (15 s of free motion) in Environments I and II,
+# plus robot-centred PFF guidance (paper 001) as a third environment: 2 x 3 x 3 + 2 x 3 = 24 trials.
+#
+#   pcavr study config/study/quick.yaml --out runs/quick
+#   pcavr check --study runs/quick
+name: quick
+seed: 1
+scenario: config/scenarios/paper000_T1_env1.yaml
+operators:
+  count: 2
+  profiles: [experienced, novice]
+repetitions: 1
+tasks:
+  reach:
+    targets: [target_T1, target_T2, target_T3]
+    duration_s: 30
+  free:                                            # paper 000 Task I
+    duration_s: 15
+    waypoints: 12
+    speed_m_per_s: 0.08
+environments:
+  I:
+    environment: I
+  II:
+    environment: II
+    constraints.method: laff
+  PFF:
+    environment: II
+    constraints.method: pff
+baseline: I
+expect:
+  reach.II.T1.time_reduction_pct: {min: 0}
+  reach.II.T2.time_reduction_pct: {min: 0}
+  reach.II.T3.time_reduction_pct: {min: 0}
+  free.II.collisions_mean: {max: 1}

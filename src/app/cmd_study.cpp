@@ -1,0 +1,114 @@
+// pcavr study: a user study with simulated operators (paper 000 Fig. 16-17, paper 001 Fig. 11),
+// run here on several worker processes, listed as one command per trial, run in shards, merged.
+#include <cstdio>
+#include <filesystem>
+#include <thread>
+
+#include "app/args.hpp"
+#include "app/command.hpp"
+#include "core/error.hpp"
+#include "core/files.hpp"
+#include "teleop/study.hpp"
+
+namespace pcavr::app {
+namespace {
+
+void parse_shard(const std::string& s, int& k, int& n) {
+  const auto slash = s.find('/');
+  char* end = nullptr;
+  bool ok = slash != std::string::npos;
+  if (ok) {
+    k = static_cast<int>(std::strtol(s.substr(0, slash).c_str(), &end, 10));
+    ok = *end == '\0' && slash > 0;
+    n = static_cast<int>(std::strtol(s.substr(slash + 1).c_str(), &end, 10));
+    ok = ok && *end == '\0' && slash + 1 < s.size();
+  }
+  if (!ok || n < 1 || k < 1 || k > n) throw InputError("--shard: expected K/N with 1 <= K <= N, got '" + s + "'");
+}
+
+std::string self_exe() {
+  std::error_code ec;
+  const auto p = std::filesystem::read_symlink("/proc/self/exe", ec);
+  return ec ? std::string("pcavr") : p.string();
+}
+
+int run_merge(const std::vector<std::string>& argv) {
+  const Args args(argv, {{"out", true}, {"no-plots", false}});
+  if (args.positional().empty()) throw InputError("merge: expected one or more study output directories");
+  if (!args.has("out")) throw InputError("merge: --out DIR is required");
+  std::vector<std::filesystem::path> dirs(args.positional().begin(), args.positional().end());
+  teleop::merge_studies(dirs, args.value("out"), !args.flag("no-plots"));
+  std::printf("Merged %zu directories into %s: trials.csv, summary.csv, summary.md, comparison.csv%s\n", dirs.size(),
+              args.value("out").c_str(), args.flag("no-plots") ? "" : ", fig16_collisions.png, fig17_time.png");
+  return 0;
+}
+
+int run_study_cmd(const std::vector<std::string>& argv) {
+  if (!argv.empty() && argv[0] == "merge") return run_merge({argv.begin() + 1, argv.end()});
+  const Args args(argv, {{"out", true}, {"set", true, true}, {"jobs", true}, {"shard", true}, {"trial", true},
+                         {"list", false}, {"no-plots", false}, {"quiet", false}});
+  if (args.positional().size() != 1) throw InputError("expected one study file (see pcavr study --help)");
+  if (!args.has("out")) throw InputError("--out DIR is required");
+  const std::string file = resolve_data_path(args.positional()[0]).string();
+  const teleop::StudySpec study = teleop::load_study(file, args.values("set"));
+  const std::filesystem::path out = args.value("out");
+
+  teleop::StudyRunOptions opt;
+  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+  opt.jobs = static_cast<int>(args.integer("jobs", static_cast<long>(cores)));
+  if (opt.jobs < 1 || opt.jobs > 256) throw InputError("--jobs: expected 1 to 256, got " + args.value("jobs"));
+  if (args.has("shard")) parse_shard(args.value("shard"), opt.shard_k, opt.shard_n);
+  opt.only = args.value("trial");
+  opt.plots = !args.flag("no-plots");
+  opt.progress = !args.flag("quiet");
+
+  if (args.flag("list")) {
+    const std::string exe = self_exe();
+    for (const auto& t : teleop::enumerate_trials(study))
+      if (t.index % static_cast<std::size_t>(opt.shard_n) == static_cast<std::size_t>(opt.shard_k - 1))
+        std::printf("%s\n", teleop::trial_command(exe, args.positional()[0], args.values("set"), out, t).c_str());
+    return 0;
+  }
+
+  const teleop::StudyRunReport r = teleop::run_study(study, out, opt);
+  if (!opt.only.empty() && opt.progress == false) return 0;
+  std::printf("Study %s: %zu of %zu trials selected, %zu ran, %zu already done; %zu of %zu complete in %s (%.1f s wall, %d jobs).\n",
+              study.name.c_str(), r.selected, r.total, r.ran, r.skipped, r.complete, r.total, out.c_str(), r.wall_s,
+              opt.jobs);
+  if (r.assembled) {
+    std::printf("Wrote %s/trials.csv, summary.csv, summary.md, comparison.csv%s.\n\n", out.c_str(),
+                opt.plots ? ", fig16_collisions.png, fig17_time.png" : "");
+    if (opt.progress) std::printf("%s", read_text_file(out / "summary.md").c_str());
+  } else {
+    std::printf("Not every trial has a result yet: run the other shards, then pcavr study merge DIR... --out DIR.\n");
+  }
+  return 0;
+}
+
+PCAVR_COMMAND("study", "run a user study with simulated operators (paper 000 Fig. 16-17), shard and merge it",
+              "usage: pcavr study STUDY.yaml --out DIR [--set key.path=value ...] [--jobs J] [--shard K/N]\n"
+              "                   [--trial ID] [--list] [--no-plots] [--quiet]\n"
+              "       pcavr study merge DIR... --out OUT [--no-plots]\n\n"
+              "Runs every trial of the study (config/study/paper.yaml: 10 simulated operators, 5 experienced\n"
+              "and 5 novice, x 3 targets x 2 environments x 10 repetitions = 600 Task II trials), each a\n"
+              "scenario run as in pcavr run. Each finished trial is written atomically to DIR/trials/ID.csv;\n"
+              "rerunning skips finished trials. When every trial has a result, writes DIR/trials.csv,\n"
+              "DIR/summary.csv and DIR/summary.md (per target and environment: mean and sd of time and\n"
+              "collisions, reduction in %, and a table against the papers' published numbers),\n"
+              "DIR/comparison.csv and the plots DIR/fig16_collisions.png, DIR/fig17_time.png.\n\n"
+              "  --set k=v     override a study key (repeatable), e.g. --set operators.count=2 --set repetitions=1;\n"
+              "                scenario keys for every trial go under set., e.g. --set set.cloud.scene.spacing_m=0.01,\n"
+              "                or under an environment, e.g. --set environments.II.constraints.method=pff\n"
+              "  --jobs J      worker processes (default: the number of cores)\n"
+              "  --shard K/N   run only the trials whose index is K-1 modulo N (K = 1..N)\n"
+              "  --trial ID    run one trial (as printed by --list)\n"
+              "  --list        print one complete command per trial (of the shard, if given) and exit\n"
+              "  --no-plots    skip the PNG plots\n"
+              "  --quiet       no per-trial progress and no summary on the terminal\n\n"
+              "merge: collects the trial results of shard directories of the same study into OUT and writes\n"
+              "the same outputs a single run gives, byte for byte. pcavr check --study DIR holds a finished\n"
+              "study's summary to the study file's expect: block.",
+              run_study_cmd);
+
+}  // namespace
+}  // namespace pcavr::app

@@ -1,0 +1,6 @@
+name: bad
+scenario: config/scenarios/paper000_T1_env1.yaml
+environments:
+  I: {environment: I}
+baseline: I
+repetition: 3
