@@ -35,7 +35,9 @@ def bars(ax, groups, envs, value, err, ylabel, title):
             xs.append(g + (i - (len(envs) - 1) / 2) * width)
             ys.append(num(r[value]) if r else float("nan"))
             es.append(num(r[err]) if r and err else 0.0)
-        ax.bar(xs, ys, width * 0.95, yerr=es, capsize=3, label=f"simulated, environment {env}",
+        # sd error bars, cut at zero below (times and counts are not negative)
+        lo = [min(e, y) if y == y else 0.0 for e, y in zip(es, ys)]
+        ax.bar(xs, ys, width * 0.95, yerr=[lo, es], capsize=3, label=f"simulated, environment {env}",
                color=colours[i % len(colours)], edgecolor="black", linewidth=0.5)
     ax.set_xticks(range(len(groups)))
     ax.set_xticklabels([g[0] for g in groups])

@@ -36,7 +36,7 @@ std::vector<std::string> scenario_files(const std::vector<std::string>& inputs) 
 }
 
 int run_check(const std::vector<std::string>& argv) {
-  const Args args(argv, {{"junit", true}, {"set", true, true}, {"study", true, true}});
+  const Args args(argv, {{"junit", true}, {"set", true, true}, {"study", true, true}, {"expect", true}});
   std::vector<std::string> inputs = args.positional();
   const auto studies = args.values("study");
   if (inputs.empty() && studies.empty()) inputs.push_back("config/scenarios");
@@ -47,7 +47,7 @@ int run_check(const std::vector<std::string>& argv) {
   // Finished studies: DIR/summary.csv against the expect: block of DIR/study.yaml.
   for (const auto& dir : studies) {
     const auto t0 = std::chrono::steady_clock::now();
-    teleop::ScenarioCheck c = teleop::check_study(dir);
+    teleop::ScenarioCheck c = teleop::check_study(dir, args.value("expect"));
     c.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     bad_input = bad_input || !c.error.empty();
     std::string text;
@@ -90,13 +90,13 @@ int run_check(const std::vector<std::string>& argv) {
 }
 
 PCAVR_COMMAND("check", "run scenarios and check their expect: blocks (pass/fail, JUnit XML)",
-              "usage: pcavr check [SCENARIO.yaml|DIR ...] [--study STUDY_DIR ...] [--junit FILE] [--set key.path=value ...]\n\n"
+              "usage: pcavr check [SCENARIO.yaml|DIR ...] [--study STUDY_DIR ... [--expect FILE]] [--junit FILE] [--set key.path=value ...]\n\n"
               "Runs every scenario (default: config/scenarios) and prints one line per scenario, PASS\n"
               "or FAIL, with each measured metric against its bound. Exit code 1 when any expectation\n"
               "fails, 2 when a scenario file is bad. --junit writes JUnit XML for CI systems.\n"
               "--study DIR (repeatable) holds a finished study's DIR/summary.csv to the expect: block of its\n"
-              "study file (DIR/study.yaml, as run), e.g. reach.II.T1.time_reduction_pct: {min: 50}; with only\n"
-              "--study given, no scenarios run.",
+              "study file (DIR/study.yaml, as run), or of FILE with --expect, e.g.\n"
+              "reach.II.T1.time_reduction_pct: {min: 50}; with only --study given, no scenarios run.",
               run_check);
 
 }  // namespace

@@ -10,6 +10,7 @@
 #include "core/error.hpp"
 #include "core/files.hpp"
 #include "core/json.hpp"
+#include "core/yaml.hpp"
 
 namespace pcavr::teleop {
 
@@ -357,18 +358,30 @@ std::map<std::string, double> summary_metrics(const std::string& text, const std
   return m;
 }
 
-ScenarioCheck check_study(const std::filesystem::path& dir, const std::string& study_file) {
+ScenarioCheck check_study(const std::filesystem::path& dir, const std::string& expect_file) {
   ScenarioCheck c;
   c.file = (dir / "summary.csv").string();
   c.name = "study " + dir.filename().string();
   try {
-    const StudySpec study = study_file.empty() ? load_study_dir(dir) : load_study(study_file);
+    const StudySpec study = load_study_dir(dir);
     c.name = "study " + study.name + " (" + dir.string() + ")";
+    std::string expect = study.expect_yaml, where = study.file;
+    if (!expect_file.empty()) {
+      // Any YAML file with an expect: mapping (a study file, or bounds kept on their own).
+      const YamlNode doc = YamlNode::load_file(expect_file);
+      if (!doc.is_map() || !doc.has("expect")) doc.fail("expected a mapping with an expect: block");
+      const YamlNode e = doc.at("expect");
+      if (!e.is_map()) e.fail("expected a mapping of summary metric: bound");
+      YAML::Emitter out;
+      out << e.raw();
+      expect = out.c_str();
+      where = expect_file;
+    }
     const auto summary = dir / "summary.csv";
     if (!std::filesystem::exists(summary))
       throw InputError(summary.string() + ": no summary (has the study finished? pcavr study ... --out " + dir.string() + ")");
-    if (study.expect_yaml.empty()) throw InputError(study.file + ": the study has no expect: block to check");
-    c.lines = check_expectations(study.expect_yaml, summary_metrics(read_text_file(summary), summary.string()), study.file);
+    if (expect.empty()) throw InputError(where + ": no expect: block to check the study against");
+    c.lines = check_expectations(expect, summary_metrics(read_text_file(summary), summary.string()), where);
   } catch (const InputError& e) {
     c.error = e.what();
   }

@@ -70,9 +70,9 @@ std::string comparison_csv(const StudySpec& study, const std::vector<SummaryRow>
 // (they fail every bound).
 std::map<std::string, double> summary_metrics(const std::string& summary_csv_text, const std::string& where);
 
-// `pcavr check --study DIR`: DIR/summary.csv held to the expect: block of the study (of
-// `study_file` when given, else of DIR/study.yaml, the study as run). A missing or malformed
-// summary, or an expectation on an unknown metric, sets `error`.
-ScenarioCheck check_study(const std::filesystem::path& dir, const std::string& study_file = "");
+// `pcavr check --study DIR [--expect FILE]`: DIR/summary.csv held to the expect: block of
+// FILE when given (any YAML mapping with an expect: key), else of DIR/study.yaml (the study as
+// run). A missing or malformed summary, or an expectation on an unknown metric, sets `error`.
+ScenarioCheck check_study(const std::filesystem::path& dir, const std::string& expect_file = "");
 
 }  // namespace pcavr::teleop

@@ -9,3 +9,19 @@ foreach(f IN LISTS pcavr_scenarios)
   add_test(NAME scenario.${name} COMMAND pcavr check ${f} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(scenario.${name} PROPERTIES TIMEOUT 600)
 endforeach()
+target_compile_definitions(teleop_study_cli PRIVATE PCAVR_EXE="$<TARGET_FILE:pcavr>")
+target_include_directories(teleop_study_cli PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+add_dependencies(teleop_study_cli pcavr)
+
+# The quick study is a regression test of the constraints' benefit: run it, then hold its
+# summary to the expect: block of config/study/quick.yaml. The output folder is cleared first
+# (finished trials would otherwise be reused, and they do not depend on the code).
+add_test(NAME study.quick.clean COMMAND ${CMAKE_COMMAND} -E rm -rf ${CMAKE_BINARY_DIR}/study_quick)
+set_tests_properties(study.quick.clean PROPERTIES FIXTURES_SETUP study_quick_clean)
+add_test(NAME study.quick.run
+         COMMAND pcavr study config/study/quick.yaml --out ${CMAKE_BINARY_DIR}/study_quick --no-plots --quiet --jobs 2
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+add_test(NAME study.quick.check COMMAND pcavr check --study ${CMAKE_BINARY_DIR}/study_quick
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(study.quick.run PROPERTIES FIXTURES_SETUP study_quick FIXTURES_REQUIRED study_quick_clean TIMEOUT 600)
+set_tests_properties(study.quick.check PROPERTIES FIXTURES_REQUIRED study_quick)

@@ -241,11 +241,12 @@ TEST_F(StudyTest, CheckHoldsTheSummaryToTheStudysExpectBlock) {
 
 TEST(StudySeeds, TrialSeedDependsOnOperatorAndRepetitionOnly) {
   const StudySpec one = load_study(kStudy);
-  const StudySpec three = load_study(kStudy, {"repetitions=3", "operators.count=4"});
+  // More repetitions and targets (not more operators: the profiles split over the count).
+  const StudySpec three = load_study(kStudy, {"repetitions=3", "tasks.reach.targets=[target_T1, target_T2]"});
   const auto a = enumerate_trials(one);
   const auto b = enumerate_trials(three);
   ASSERT_EQ(a.size(), 8u);
-  ASSERT_EQ(b.size(), 2u * 2u * 4u * 3u);
+  ASSERT_EQ(b.size(), 2u * 2u * 2u * 3u + 2u * 2u * 3u);
   std::map<std::string, const Trial*> by_id;
   for (const auto& t : b) by_id[t.id] = &t;
   for (const auto& t : a) {
@@ -259,7 +260,7 @@ TEST(StudySeeds, TrialSeedDependsOnOperatorAndRepetitionOnly) {
     EXPECT_EQ(t.seed, trial_seed(7, t.operator_index, t.repetition));
     seeds.insert(t.seed);
   }
-  EXPECT_EQ(seeds.size(), 4u * 3u) << "every operator x repetition has its own seed";
+  EXPECT_EQ(seeds.size(), 2u * 3u) << "every operator x repetition has its own seed";
 }
 
 TEST(StudyFile, BadStudyFilesNameFileLineAndKey) {
