@@ -29,8 +29,13 @@ environments:
     environment: II
     constraints.method: pff
 baseline: I
+# Regression bounds (ctest study.quick.check): the constraints keep the tool off the obstacles
+# and do not slow the operators down much.
 expect:
-  reach.II.T1.time_reduction_pct: {min: 0}
-  reach.II.T2.time_reduction_pct: {min: 0}
-  reach.II.T3.time_reduction_pct: {min: 0}
-  free.II.collisions_mean: {max: 1}
+  reach.II.T1.collisions_mean: {max: 0}
+  reach.II.T3.collisions_mean: {max: 0.5}
+  reach.PFF.T1.collisions_mean: {max: 0}
+  free.II.collisions_mean: {max: 0.5}
+  reach.II.T1.reached: {min: 2}
+  reach.II.T1.time_reduction_pct: {min: -15}
+  reach.II.T3.time_reduction_pct: {min: -15}

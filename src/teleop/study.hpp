@@ -32,8 +32,9 @@ struct FreeTaskSettings {              // paper 000 Task I
   double duration_s = 15.0;            // fixed time of free motion
   int waypoints = 12;                  // random tour points after S
   double speed_m_per_s = 0.08;         // scripted tour speed (world frame)
-  Vec3 box_min_m{-0.40, -0.66, -0.05}; // tour box in the base frame (over the obstacles)
-  Vec3 box_max_m{0.32, -0.28, 0.12};
+  Vec3 box_min_m{-0.40, -0.66, -0.07}; // tour box in the base frame: the obstacles and targets
+                                       // (tops 0.10 .. -0.07 m), above the table (-0.10 m)
+  Vec3 box_max_m{0.32, -0.28, 0.06};
   Vec3 start_m{0.15, -0.35, 0.10};     // the tour's first point: the scene's start site S
 };
 
