@@ -1,5 +1,7 @@
 // pcavr study: a user study with simulated operators (paper 000 Fig. 16-17, paper 001 Fig. 11),
 // run here on several worker processes, listed as one command per trial, run in shards, merged.
+#include <sched.h>
+
 #include <cstdio>
 #include <filesystem>
 #include <thread>
@@ -24,6 +26,14 @@ void parse_shard(const std::string& s, int& k, int& n) {
     ok = ok && *end == '\0' && slash + 1 < s.size();
   }
   if (!ok || n < 1 || k < 1 || k > n) throw InputError("--shard: expected K/N with 1 <= K <= N, got '" + s + "'");
+}
+
+// Cores this process may run on (respects taskset, cgroups and Slurm's CPU binding).
+unsigned usable_cores() {
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  if (::sched_getaffinity(0, sizeof set, &set) == 0 && CPU_COUNT(&set) > 0) return static_cast<unsigned>(CPU_COUNT(&set));
+  return std::max(1u, std::thread::hardware_concurrency());
 }
 
 std::string self_exe() {
@@ -54,7 +64,7 @@ int run_study_cmd(const std::vector<std::string>& argv) {
   const std::filesystem::path out = args.value("out");
 
   teleop::StudyRunOptions opt;
-  const unsigned cores = std::max(1u, std::thread::hardware_concurrency());
+  const unsigned cores = usable_cores();
   opt.jobs = static_cast<int>(args.integer("jobs", static_cast<long>(cores)));
   if (opt.jobs < 1 || opt.jobs > 256) throw InputError("--jobs: expected 1 to 256, got " + args.value("jobs"));
   if (args.has("shard")) parse_shard(args.value("shard"), opt.shard_k, opt.shard_n);
@@ -99,7 +109,7 @@ PCAVR_COMMAND("study", "run a user study with simulated operators (paper 000 Fig
               "  --set k=v     override a study key (repeatable), e.g. --set operators.count=2 --set repetitions=1;\n"
               "                scenario keys for every trial go under set., e.g. --set set.cloud.scene.spacing_m=0.01,\n"
               "                or under an environment, e.g. --set environments.II.constraints.method=pff\n"
-              "  --jobs J      worker processes (default: the number of cores)\n"
+              "  --jobs J      worker processes (default: the cores this process may use)\n"
               "  --shard K/N   run only the trials whose index is K-1 modulo N (K = 1..N)\n"
               "  --trial ID    run one trial (as printed by --list)\n"
               "  --list        print one complete command per trial (of the shard, if given) and exit\n"
