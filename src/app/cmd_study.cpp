@@ -16,16 +16,18 @@ namespace pcavr::app {
 namespace {
 
 void parse_shard(const std::string& s, int& k, int& n) {
+  // An integer of digits only; -1 otherwise.
+  auto integer = [](const std::string& t) {
+    if (t.empty() || t.size() > 6 || t.find_first_not_of("0123456789") != std::string::npos) return -1;
+    return std::stoi(t);
+  };
   const auto slash = s.find('/');
-  char* end = nullptr;
-  bool ok = slash != std::string::npos;
-  if (ok) {
-    k = static_cast<int>(std::strtol(s.substr(0, slash).c_str(), &end, 10));
-    ok = *end == '\0' && slash > 0;
-    n = static_cast<int>(std::strtol(s.substr(slash + 1).c_str(), &end, 10));
-    ok = ok && *end == '\0' && slash + 1 < s.size();
+  if (slash != std::string::npos) {
+    k = integer(s.substr(0, slash));
+    n = integer(s.substr(slash + 1));
   }
-  if (!ok || n < 1 || k < 1 || k > n) throw InputError("--shard: expected K/N with 1 <= K <= N, got '" + s + "'");
+  if (slash == std::string::npos || n < 1 || k < 1 || k > n)
+    throw InputError("--shard: expected K/N with 1 <= K <= N, got '" + s + "'");
 }
 
 // Cores this process may run on (respects taskset, cgroups and Slurm's CPU binding).
