@@ -92,7 +92,7 @@ int run_study_cmd(const std::vector<std::string>& argv) {
                 opt.plots ? ", fig16_collisions.png, fig17_time.png" : "");
     if (opt.progress) std::printf("%s", read_text_file(out / "summary.md").c_str());
   } else {
-    std::printf("Not every trial has a result yet: run the other shards, then pcavr study merge DIR... --out DIR.\n");
+    std::printf("Not every trial has a result yet: run the remaining trials or shards (pcavr study merge DIR... --out DIR collects shard directories).\n");
   }
   return 0;
 }
