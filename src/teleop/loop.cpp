@@ -1,7 +1,9 @@
 #include "teleop/loop.hpp"
 
+#include "teleop/kinect_cloud.hpp"
 #include "teleop/path_follower.hpp"
 #include "teleop/press_contact.hpp"
+#include "teleop/video.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -122,14 +124,33 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
   const bool env2 = sc.environment == "II";
   std::vector<std::string> exclude;
   if (sc.task.kind == "press") exclude.push_back(sc.task.target);
-  const SceneCloud scene_cloud = sample_scene_cloud(world, sc.cloud.scene, sc.task.target, exclude);
-  res.metrics.cloud_points = scene_cloud.cloud.size();
+  // Cloud source: the scene's exact surfaces, or the synthetic Kinect (captured once, or live at
+  // rate_hz).
+  const bool kinect = sc.cloud.source == "kinect";
+  if (kinect && sc.task.kind == "press")
+    throw InputError(sc.file + ": cloud.source: kinect is not supported for press tasks (the plate would be forbidden); use scene");
+  std::unique_ptr<KinectCloud> camera;
+  SceneCloud cloud_now;
+  if (kinect) {
+    camera = std::make_unique<KinectCloud>(world, resolve_data_path(sc.cloud.kinect_config).string(),
+                                           static_cast<std::uint64_t>(sc.seed));
+    mj_forward(world.model(), world.data());  // kinematics of the start state for the render
+    const std::string warning = camera->capture(world, res.goal_m, cloud_now);
+    if (!warning.empty()) std::fprintf(stderr, "pcavr: camera: %s\n", warning.c_str());
+  } else {
+    cloud_now = sample_scene_cloud(world, sc.cloud.scene, sc.task.target, exclude);
+  }
+  res.metrics.cloud_points = cloud_now.cloud.size();
   const op::DeviceSpec dev = op::device_preset(sc.device);
   haptics::HapticsSettings hs = sc.haptics;
   hs.device.peak_force_N = dev.peak_force_N;  // the engine clamps to the device in use
   hs.device.continuous_force_N = dev.continuous_force_N;
   haptics::ConstraintModel model(hs, sc.file);
-  model.update_cloud(scene_cloud.cloud, scene_cloud.clusters);
+  model.update_cloud(cloud_now.cloud, cloud_now.clusters);
+  const long frame_every = kinect && !sc.cloud.static_cloud ? std::max(1L, std::lround(1.0 / (sc.cloud.rate_hz * dt))) : 0;
+  std::unique_ptr<RunVideo> video;
+  if (!opt.video_path.empty()) video = std::make_unique<RunVideo>(world, opt.video_path);
+  const long video_every = std::max(1L, std::lround(1.0 / (30.0 * dt)));
   haptics::ConstraintState cstate;
   haptics::TickOutput out;
 
@@ -183,6 +204,12 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
 
     world.begin_step();
     const Vec3 ree = world.tcp_position_m();
+    if (frame_every > 0 && k > 0 && k % frame_every == 0) {  // a new camera frame: rebuild the cloud
+      camera->capture(world, res.goal_m, cloud_now);
+      model.update_cloud(cloud_now.cloud, cloud_now.clusters);
+      ++res.metrics.camera_frames;
+    }
+    if (video && k % video_every == 0) video->frame(world, cloud_now.cloud, hip, proxy, out.f_device_N, t);
     bool pressing = false;
     if (press) {
       const PressTick pt = press->step(world, hip);
@@ -255,6 +282,7 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
     }
   }
 
+  if (video) video->finish();
   auto& mt = res.metrics;
   mt.duration_s = k * dt;
   mt.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();

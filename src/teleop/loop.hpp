@@ -41,6 +41,7 @@ struct RunMetrics {
   double hand_effort_Ns = 0;        // simulated operator: integral of |hand force|
   double final_distance_m = 0;      // slave tool centre to the goal at the end
   std::size_t cloud_points = 0;
+  long camera_frames = 0;           // live Kinect frames processed after the first
   // Press tasks: contact onset from the force, rendered vs true contact force (contact units),
   // affRLS's stiffness at the end against the plate's.
   double contact_onset_s = -1;
@@ -53,6 +54,7 @@ struct RunOptions {
   bool record = true;      // keep the 1 kHz trajectory
   bool realtime = false;   // pace ticks to the wall clock and count missed deadlines
   std::function<void(double t_s, double duration_s)> progress;  // called every 0.1 s simulated
+  std::string video_path;  // non-empty: render the run to this .mp4 (30 fps, overlays)
 };
 
 struct RunResult {

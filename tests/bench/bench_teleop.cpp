@@ -3,6 +3,9 @@
 // physics), set-up included. Counter x_realtime = simulated seconds per wall-clock second.
 #include <benchmark/benchmark.h>
 
+#include <string>
+#include <vector>
+
 #include "core/files.hpp"
 #include "teleop/loop.hpp"
 
@@ -10,9 +13,10 @@ namespace {
 
 using namespace pcavr;
 
-void BM_ClosedLoop(benchmark::State& state, const char* scenario) {
-  const teleop::Scenario sc = teleop::load_scenario(resolve_data_path(scenario).string(),
-                                                    {"duration_s=5", "stop_when_done=false"});
+void BM_ClosedLoop(benchmark::State& state, const char* scenario, bool live_camera) {
+  std::vector<std::string> set{"duration_s=5", "stop_when_done=false"};
+  if (live_camera) set.insert(set.end(), {"cloud.source=kinect", "cloud.static_cloud=false", "cloud.rate_hz=30"});
+  const teleop::Scenario sc = teleop::load_scenario(resolve_data_path(scenario).string(), set);
   double simulated = 0;
   for (auto _ : state) {
     teleop::RunOptions opt;
@@ -23,10 +27,14 @@ void BM_ClosedLoop(benchmark::State& state, const char* scenario) {
   }
   state.counters["x_realtime"] = benchmark::Counter(simulated, benchmark::Counter::kIsRate);
 }
-BENCHMARK_CAPTURE(BM_ClosedLoop, T2_env2_laff_scene_cloud, "config/scenarios/paper000_T2_env2.yaml")
-    ->Unit(benchmark::kMillisecond)->Iterations(3);
-BENCHMARK_CAPTURE(BM_ClosedLoop, T2_env1_scene_cloud, "config/scenarios/paper000_T2_env1.yaml")
-    ->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK_CAPTURE(BM_ClosedLoop, T2_env2_laff_scene_cloud, "config/scenarios/paper000_T2_env2.yaml", false)
+    ->Unit(benchmark::kMillisecond)->Iterations(3)->UseRealTime();
+BENCHMARK_CAPTURE(BM_ClosedLoop, T2_env1_scene_cloud, "config/scenarios/paper000_T2_env1.yaml", false)
+    ->Unit(benchmark::kMillisecond)->Iterations(3)->UseRealTime();
+// With the synthetic Kinect at 30 Hz: render, noise, registration, filters, segmentation and a
+// new index for every frame (issue: >= 1x real time).
+BENCHMARK_CAPTURE(BM_ClosedLoop, T2_env2_laff_kinect_30Hz, "config/scenarios/paper000_T2_env2.yaml", true)
+    ->Unit(benchmark::kMillisecond)->Iterations(2)->UseRealTime();
 
 }  // namespace
 

@@ -53,7 +53,9 @@ TEST(Loop, SimulatedOperatorReachesEveryTargetInBothEnvironments) {
   for (const char* t : {"T1", "T2", "T3"})
     for (const char* env : {"1", "2"}) {
       const Scenario sc = load_scenario(std::string("config/scenarios/paper000_") + t + "_env" + env + ".yaml");
-      const RunResult r = run_scenario(sc, RunOptions{false, false, {}});
+      RunOptions opt;
+      opt.record = false;
+      const RunResult r = run_scenario(sc, opt);
       EXPECT_TRUE(r.metrics.reached) << t << " env " << env;
       EXPECT_LT(r.metrics.time_to_target_s, sc.duration_s) << t << " env " << env;
     }
