@@ -11,6 +11,19 @@
 
 namespace pcavr::teleop {
 
+namespace {
+
+// ".NAME.partial.mp4" beside the target: hidden, and still an .mp4 for the writer's backend.
+std::string partial_path(const std::string& p) {
+  const std::filesystem::path path(p);
+  std::string name = ".";
+  name += path.stem().string();
+  name += ".partial.mp4";
+  return (path.parent_path() / name).string();
+}
+
+}  // namespace
+
 struct RunVideo::Impl {
   sensor::OffscreenRenderer renderer;
   cv::VideoWriter writer;
@@ -19,8 +32,7 @@ struct RunVideo::Impl {
   cv::Mat bgr;
   bool done = false;
   Impl(const sim::World& w, const std::string& camera, const std::string& p)
-      : renderer(w.model(), camera, 640, 480), path(p),
-        tmp((std::filesystem::path(p).parent_path() / ("." + std::filesystem::path(p).stem().string() + ".partial.mp4")).string()) {}
+      : renderer(w.model(), camera, 640, 480), path(p), tmp(partial_path(p)) {}
 };
 
 RunVideo::RunVideo(const sim::World& world, const std::string& path, double fps, const std::string& camera)

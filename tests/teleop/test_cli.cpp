@@ -65,5 +65,18 @@ TEST(RunCli, SetOverridesScenarioKeys) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(RunCli, VideoIsRenderedHeadlessAndBadNamesAreRejected) {
+  const std::string dir = out_dir("video");
+  const CliResult r = run_pcavr("run config/scenarios/paper000_T1_env2.yaml --no-plots --set duration_s=0.5 --set "
+                                "stop_when_done=false --out " + dir + " --video " + dir + "/run.mp4");
+  EXPECT_EQ(r.exit_code, 0) << r.out;
+  ASSERT_TRUE(std::filesystem::exists(dir + "/run.mp4")) << r.out;
+  EXPECT_GT(std::filesystem::file_size(dir + "/run.mp4"), 10000u);
+  EXPECT_FALSE(std::filesystem::exists(dir + "/.run.partial.mp4"));
+  const CliResult bad = run_pcavr("run config/scenarios/paper000_T1_env2.yaml --no-plots --out " + dir + " --video " + dir + "/run.avi");
+  EXPECT_EQ(bad.exit_code, 2) << bad.out;
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace pcavr::test

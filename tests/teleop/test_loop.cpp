@@ -72,6 +72,19 @@ TEST(Loop, TheOperatorFeelsTheGuidance) {
   EXPECT_GT(max_dev, 0.005);
 }
 
+TEST(Loop, SyntheticKinectCloudDrivesTheConstraints) {
+  // Static capture (the papers' setting) and a live 30 Hz cloud both feed the engine.
+  for (const char* live : {"true", "false"}) {
+    const Scenario sc = load_scenario("config/scenarios/paper000_T1_env2.yaml",
+                                      {"cloud.source=kinect", std::string("cloud.static_cloud=") + live, "duration_s=1.0",
+                                       "stop_when_done=false"});
+    const RunResult r = run_scenario(sc);
+    EXPECT_GT(r.metrics.cloud_points, 20000u) << live;
+    EXPECT_EQ(r.metrics.camera_frames > 0, std::string(live) == "false") << live;
+    EXPECT_LE(r.metrics.max_force_N, 3.3 + 1e-9);
+  }
+}
+
 TEST(Loop, PressTaskIdentifiesThePlateAndRendersItsContact) {
   const Scenario sc = load_scenario("config/scenarios/paper001_press_env2.yaml");
   const RunResult r = run_scenario(sc);
