@@ -193,6 +193,7 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
     if (a.position_driven) op::drive_device(dev, ds, a.p_device_m, f_cmd_device, dt);
     else op::step_device(dev, ds, a.f_hand_device_N, f_cmd_device, dt, a.hand_mass_kg);
 
+    map.set_clutch(a.clutch, op::measured_position(dev, ds));  // re-indexes on release
     const Vec3 hip = map.robot_position_m(op::measured_position(dev, ds));
     if (env2) {
       haptics::tick(model, cstate, hip, out);
