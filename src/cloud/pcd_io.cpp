@@ -54,6 +54,8 @@ PointCloud read_pcd(const std::string& path, std::size_t* dropped_nan) {
   if (!looks_like_pcd(path) || reader.read(path, blob) < 0) throw InputError(path + ": not a readable PCD file");
   if (!has_field(blob, "x") || !has_field(blob, "y") || !has_field(blob, "z"))
     throw InputError(path + ": PCD has no x, y, z fields");
+  if (dropped_nan) *dropped_nan = 0;
+  if (static_cast<std::size_t>(blob.width) * blob.height == 0) return PointCloud{};  // PCL indexes [0] even when empty
   const bool rgb = has_field(blob, "rgb") || has_field(blob, "rgba");
   const bool label = has_field(blob, "label");
 
