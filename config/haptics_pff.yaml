@@ -28,5 +28,5 @@ device:
   guidance_rate_limit_N_per_s: 40.0
 index:
   backend: pcavr                # pcavr (voxel hash grid), pcl_kdtree, pcl_octree
-  cell_size_m: 0.02
+  cell_size_m: 0.05             # = R_l: a 5 cm guidance query visits at most 3x3x3 cells
   octree_resolution_m: 0.02

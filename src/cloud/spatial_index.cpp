@@ -32,6 +32,23 @@ IndexBackend parse_backend(const std::string& name, const std::string& what) {
 std::unique_ptr<SpatialIndex> make_pcl_kdtree_index();
 std::unique_ptr<SpatialIndex> make_pcl_octree_index(double resolution_m);
 
+void NeighbourSink::candidates(std::uint8_t slot, const float* x, const float* y, const float* z, const std::uint32_t* index,
+                               std::size_t n, const Eigen::Vector3f& q, float r2) {
+  // The accepted points are gathered (branch-free) into batches handed on as blocks.
+  constexpr std::size_t kBatch = 128;
+  float bx[kBatch], by[kBatch], bz[kBatch];
+  std::uint32_t bi[kBatch];
+  for (std::size_t i0 = 0; i0 < n; i0 += kBatch) {
+    const std::size_t m = std::min(kBatch, n - i0);
+    std::size_t k = 0;
+    for (std::size_t i = i0; i < i0 + m; ++i) {
+      bx[k] = x[i], by[k] = y[i], bz[k] = z[i], bi[k] = index[i];
+      k += within_radius(x[i], y[i], z[i], q, r2);
+    }
+    if (k) block(slot, bx, by, bz, bi, k);
+  }
+}
+
 namespace {
 
 inline std::uint64_t hash_key(std::uint64_t k) { return k * 0x9E3779B97F4A7C15ull; }
@@ -98,7 +115,7 @@ class VoxelHashIndex final : public SpatialIndex {
       if (key != last_key) {
         last_key = key;
         last_cell = find_or_insert(key);
-        if (run_begin_.size() < (n_cells_ * n_slots_) + 1) run_begin_.resize(n_cells_ * n_slots_ + 1, 0);
+        if (run_begin_.size() < n_cells_ * n_slots_ + 1) run_begin_.resize(n_cells_ * n_slots_ + 1, 0);
       }
       const std::uint32_t run = last_cell * static_cast<std::uint32_t>(n_slots_) + s;
       cell_of_[i] = run;
@@ -122,6 +139,18 @@ class VoxelHashIndex final : public SpatialIndex {
       y_[at] = p_m[i].y();
       z_[at] = p_m[i].z();
       idx_[at] = static_cast<std::uint32_t>(i);
+    }
+    // Pass 4: the tight box of every run. On a surface it is much thinner than its cell, so a query
+    // skips, or takes whole without the per-point test, far more runs than cell bounds allow.
+    box_.resize(runs);
+    for (std::size_t r = 0; r < runs; ++r) {
+      Box& bx = box_[r];
+      bx = Box{};
+      for (std::uint32_t j = run_begin_[r]; j < run_begin_[r + 1]; ++j) {
+        bx.lo[0] = std::min(bx.lo[0], x_[j]), bx.hi[0] = std::max(bx.hi[0], x_[j]);
+        bx.lo[1] = std::min(bx.lo[1], y_[j]), bx.hi[1] = std::max(bx.hi[1], y_[j]);
+        bx.lo[2] = std::min(bx.lo[2], z_[j]), bx.hi[2] = std::max(bx.hi[2], z_[j]);
+      }
     }
     st.points = n;
     st.cells = n_cells_;
@@ -248,24 +277,41 @@ class VoxelHashIndex final : public SpatialIndex {
                   bool inside = false) const {
     for (int s = 0; s < n_slots_; ++s) {
       if (!(mask >> s & 1u)) continue;
-      const std::size_t run = c * n_slots_ + s;
-      const std::uint32_t b = run_begin_[run], e = run_begin_[run + 1];
-      if (b == e) continue;
-      if (inside) {
-        sink.block(static_cast<std::uint8_t>(s), &x_[b], &y_[b], &z_[b], &idx_[b], e - b);
-        continue;
-      }
-      // Exact filter into contiguous chunks: consecutive accepted points are handed over as one
-      // block without copying.
-      std::uint32_t i = b;
-      while (i < e) {
-        while (i < e && !within_radius(x_[i], y_[i], z_[i], q, r2)) ++i;
-        const std::uint32_t j0 = i;
-        while (i < e && within_radius(x_[i], y_[i], z_[i], q, r2)) ++i;
-        if (i > j0) sink.block(static_cast<std::uint8_t>(s), &x_[j0], &y_[j0], &z_[j0], &idx_[j0], i - j0);
-      }
+      visit_run(c * n_slots_ + s, static_cast<std::uint8_t>(s), q, r2, sink, inside);
     }
   }
+
+  void visit_run(std::size_t run, std::uint8_t s, const Eigen::Vector3f& q, float r2, NeighbourSink& sink, bool inside) const {
+    const std::uint32_t b = run_begin_[run], e = run_begin_[run + 1];
+    if (b == e) return;
+    bool whole = inside;
+    if (!whole) {
+      // The run's box against the sphere, with slack (the exact test stays per point).
+      const Box& bx = box_[run];
+      float gap2 = 0, far2 = 0;
+      for (int k = 0; k < 3; ++k) {
+        const float lo = bx.lo[k] - q[k], hi = q[k] - bx.hi[k];
+        const float g = std::max(0.0f, std::max(lo, hi));
+        const float f = std::max(std::abs(lo), std::abs(hi));
+        gap2 += g * g;
+        far2 += f * f;
+      }
+      if (gap2 > r2 * 1.0001f + 1e-12f) return;
+      whole = far2 < r2 * 0.9999f - 1e-12f;
+    }
+    if (whole) {
+      sink.block(s, &x_[b], &y_[b], &z_[b], &idx_[b], e - b);
+    } else {
+      sink.candidates(s, &x_[b], &y_[b], &z_[b], &idx_[b], e - b, q, r2);
+    }
+  }
+
+  // Axis-aligned bounds of one run's points (empty: lo > hi).
+  struct Box {
+    float lo[3] = {std::numeric_limits<float>::max(), std::numeric_limits<float>::max(), std::numeric_limits<float>::max()};
+    float hi[3] = {-std::numeric_limits<float>::max(), -std::numeric_limits<float>::max(), -std::numeric_limits<float>::max()};
+  };
+  std::vector<Box> box_;
 
   static constexpr std::uint64_t kEmptyKey = ~0ull;
   float cell_m_, inv_cell_;

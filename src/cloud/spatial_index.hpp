@@ -41,6 +41,12 @@ class NeighbourSink {
   virtual ~NeighbourSink() = default;
   virtual void block(std::uint8_t slot, const float* x_m, const float* y_m, const float* z_m,
                      const std::uint32_t* index, std::size_t n) = 0;
+  // A run of candidates sharing `slot`, some of which may lie beyond the query radius (squared
+  // r2_m2 about q_m). The default hands those within_radius() accepts on to block() in contiguous
+  // chunks; a sink that can apply the same test branch-free while it accumulates overrides this
+  // (it must use exactly the set within_radius() accepts).
+  virtual void candidates(std::uint8_t slot, const float* x_m, const float* y_m, const float* z_m,
+                          const std::uint32_t* index, std::size_t n, const Eigen::Vector3f& q_m, float r2_m2);
 };
 
 enum class IndexBackend { kPcavr, kPclKdtree, kPclOctree };
@@ -70,7 +76,7 @@ class SpatialIndex {
   virtual std::size_t size() const = 0;
 };
 
-std::unique_ptr<SpatialIndex> make_spatial_index(IndexBackend backend, double cell_size_m = 0.02,
+std::unique_ptr<SpatialIndex> make_spatial_index(IndexBackend backend, double cell_size_m = 0.05,
                                                  double octree_resolution_m = 0.02);
 
 // Convenience for tests and oracles: original indices of the neighbours, sorted ascending.

@@ -17,44 +17,51 @@ using cloud::SpatialIndex;
 namespace {
 
 constexpr double kEps_m = 1e-6;  // proxy stops this far short of a contact
-constexpr double kSmoothNormalCos = 0.9;  // implicit vs exact contact normal within ~25 deg
+constexpr double kSmoothNormalCos = 0.9;
+// Guidance sums in float per run: its force moves ~0.04 uN per nm (see SumPrecision).
+constexpr SumPrecision kGuidance = SumPrecision::kFast;  // implicit vs exact contact normal within ~25 deg
 
 Eigen::Vector3f to_f(const Vec3& v) { return v.cast<float>(); }
 
-// Per-slot implicit-surface sums (eq. 3-6) plus the nearest point, for one query.
+// Per-slot implicit-surface sums (eq. 3-6) for one query.
 class SurfaceSink final : public NeighbourSink {
  public:
-  SurfaceSink(const Vec3& q, double R) : q_(q), qf_(to_f(q)), R_(R) {}
-  ~SurfaceSink() override {}
-  void block(std::uint8_t slot, const float* x, const float* y, const float* z, const std::uint32_t*, std::size_t n) override {
-    if (!(used >> slot & 1u)) {
-      new (&sums[slot]) SurfaceSums();  // lazily: most queries touch one or two slots
-      used |= 1u << slot;
-    }
-    accumulate_surface(sums[slot], qf_, R_, x, y, z, n);
+  SurfaceSink(const Vec3& q, double R, SumPrecision precision) : qf_(to_f(q)), R_(R), precision_(precision) {}
+  ~SurfaceSink() override {
+    for (int s = 0; s < kMaxSlots; ++s)
+      if (used >> s & 1u) acc[s].~SurfaceAccumulator();
   }
+  void block(std::uint8_t slot, const float* x, const float* y, const float* z, const std::uint32_t*, std::size_t n) override {
+    at(slot).add(x, y, z, n);
+  }
+  void candidates(std::uint8_t slot, const float* x, const float* y, const float* z, const std::uint32_t*, std::size_t n,
+                  const Eigen::Vector3f&, float r2) override {
+    at(slot).add_within(r2, x, y, z, n);
+  }
+  SurfaceSums totals(int slot) const { return acc[slot].totals(); }
   SurfaceSums combined(std::uint32_t mask) const {
     SurfaceSums c;
-    for (int s = 0; s < kMaxSlots; ++s) {
-      if (!((used & mask) >> s & 1u)) continue;
-      c.w += sums[s].w;
-      c.w_rel += sums[s].w_rel;
-      c.lo_m = c.lo_m.cwiseMin(sums[s].lo_m);
-      c.hi_m = c.hi_m.cwiseMax(sums[s].hi_m);
-      c.n += sums[s].n;
-    }
+    for (int s = 0; s < kMaxSlots; ++s)
+      if ((used & mask) >> s & 1u) c += acc[s].totals();
     return c;
   }
-  // Only slots with their bit in `used` are initialised (placement-new in block()).
-  union {
-    SurfaceSums sums[kMaxSlots];
-  };
-  std::uint32_t used = 0;
+  std::uint32_t used = 0;  // slots whose accumulator exists
 
  private:
-  Vec3 q_;
+  SurfaceAccumulator& at(std::uint8_t slot) {
+    if (!(used >> slot & 1u)) {
+      new (&acc[slot]) SurfaceAccumulator(qf_, R_, precision_);  // lazily: most queries touch one or two slots
+      used |= 1u << slot;
+    }
+    return acc[slot];
+  }
+  // Only slots with their bit in `used` are constructed.
+  union {
+    SurfaceAccumulator acc[kMaxSlots];
+  };
   Eigen::Vector3f qf_;
   double R_;
+  SumPrecision precision_;
 };
 
 // Nearest point of a query.
@@ -76,21 +83,21 @@ class NearestSink final : public NeighbourSink {
 // Sums by distance shell (inner, middle, outer third of R) for the robot-centred PFF.
 class ShellSink final : public NeighbourSink {
  public:
-  ShellSink(const Vec3& q, double R) : q_(q), qf_(to_f(q)), R_(R) {}
+  ShellSink(const Vec3& q, double R) : q_(q), R_(R), shell_{{{to_f(q), R, kGuidance}, {to_f(q), R, kGuidance}, {to_f(q), R, kGuidance}}} {}
   void block(std::uint8_t, const float* x, const float* y, const float* z, const std::uint32_t*, std::size_t n) override {
     for (std::size_t i = 0; i < n; ++i) {
       const double dx = x[i] - q_.x(), dy = y[i] - q_.y(), dz = z[i] - q_.z();
       const double d = std::sqrt(dx * dx + dy * dy + dz * dz);
       const int k = std::min(2, static_cast<int>(3.0 * d / R_));
-      accumulate_surface(shell[k], qf_, R_, x + i, y + i, z + i, 1);
+      shell_[static_cast<std::size_t>(k)].add(x + i, y + i, z + i, 1);
     }
   }
-  std::array<SurfaceSums, 3> shell{};
+  SurfaceSums totals(int k) const { return shell_[static_cast<std::size_t>(k)].totals(); }
 
  private:
   Vec3 q_;
-  Eigen::Vector3f qf_;
   double R_;
+  std::array<SurfaceAccumulator, 3> shell_;
 };
 
 // Earliest contact of a sphere moving p0 -> p0 + d with any point.
@@ -204,8 +211,8 @@ bool project_to_planes(const Vec3& x0, const Plane* pl, int count, Vec3* out) {
 
 }  // namespace
 
-LocalSurface surface_at(const SpatialIndex& index, std::uint32_t mask, const Vec3& q_m, double radius_m) {
-  SurfaceSink sink(q_m, radius_m);
+LocalSurface surface_at(const SpatialIndex& index, std::uint32_t mask, const Vec3& q_m, double radius_m, SumPrecision precision) {
+  SurfaceSink sink(q_m, radius_m, precision);
   index.radius_query(to_f(q_m), static_cast<float>(radius_m), mask, sink);
   return surface_from_sums(sink.combined(mask), q_m);
 }
@@ -232,12 +239,12 @@ Vec3 laff_repulsion(const SpatialIndex& index, std::uint32_t obstacle_mask, cons
   Vec3 u_rep = Vec3::Zero();
   int used = 0;
   const double R = g.influence_radius_m;
-  SurfaceSink here(p, R);
+  SurfaceSink here(p, R, kGuidance);
   index.radius_query(to_f(p), static_cast<float>(R), obstacle_mask, here);
   // paper 000 eq. (13): one term per obstacle cluster n
   for (int s = 0; s < kMaxSlots; ++s) {
     if (!((here.used & obstacle_mask) >> s & 1u)) continue;
-    const LocalSurface surf = surface_from_sums(here.sums[s], p);
+    const LocalSurface surf = surface_from_sums(here.totals(s), p);
     if (!surf.valid) continue;
     // Step 1: d_t, the repulsive direction at the REE; gate on d_t . v < 0
     const Vec3 d_t = surf.en;
@@ -246,7 +253,7 @@ Vec3 laff_repulsion(const SpatialIndex& index, std::uint32_t obstacle_mask, cons
     // Step 2: predict along d_t in steps of R_l while a surface lies ahead, at most N_max
     for (int i = 1; i <= g.prediction_steps; ++i) {
       const Vec3 es = p + (i * R) * d_t;
-      const LocalSurface ahead = surface_at(index, obstacle_mask, es, R);
+      const LocalSurface ahead = surface_at(index, obstacle_mask, es, R, kGuidance);
       // No surface near ES_i ends the prediction; so does a surface that does not face back
       // along the ray (en . d_t >= -0.1): beside the ray, or behind ES_i once the ray crossed it.
       if (!ahead.valid || ahead.en.dot(d_t) >= -0.1) break;
@@ -264,7 +271,7 @@ Vec3 pff_repulsion(const SpatialIndex& index, std::uint32_t obstacle_mask, const
   index.radius_query(to_f(p), static_cast<float>(g.influence_radius_m), obstacle_mask, sink);
   Vec3 u_rep = Vec3::Zero();
   for (int k = 0; k < 3; ++k) {
-    const LocalSurface surf = surface_from_sums(sink.shell[k], p);  // implicit surface per region
+    const LocalSurface surf = surface_from_sums(sink.totals(k), p);  // implicit surface per region
     if (!surf.valid) continue;
     if (!approaching(surf.en, v)) continue;  // paper 001: d_i . v >= 0 gives no repulsion
     // paper 001 eq. (12): sigmoid of the region's iso value; its gradient as the force

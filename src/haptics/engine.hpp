@@ -91,7 +91,8 @@ void tick(const ConstraintModel& model, ConstraintState& state, const Vec3& hip_
 
 // Building blocks of tick(), exposed for tests.
 // Implicit surface of the points of `slot_mask` within radius_m of q (eq. 3-7).
-LocalSurface surface_at(const cloud::SpatialIndex& index, std::uint32_t slot_mask, const Vec3& q_m, double radius_m);
+LocalSurface surface_at(const cloud::SpatialIndex& index, std::uint32_t slot_mask, const Vec3& q_m, double radius_m,
+                        SumPrecision precision = SumPrecision::kExact);
 // Sphere sweep: first t in [0, 1] at which a sphere of radius r_m moving p0 -> p0 + d touches a
 // point of slot_mask; returns 2 when none. *hit_m receives that point; *start_clearance_m (when
 // given) the distance from p0 to the nearest point the sweep looked at (r_m + 1 when none).

@@ -34,7 +34,9 @@ inline Vec3 sigmoid_repulsion(double iso_m, const Vec3& en, double gamma_per_m) 
 
 // paper 000 eq. (13) / paper 001 (section 3.4.2): repulsion acts only while moving towards the
 // obstacle, d . v < 0 (d is the repulsive direction); standing still or moving away gives none.
-inline bool approaching(const Vec3& d, const Vec3& v_m_per_s) { return d.dot(v_m_per_s) < 0.0; }
+// Moving parallel to the surface within 1e-6 rad counts as not approaching, so that the rounding
+// of a normal (float sums, ~1e-8 rad) cannot switch repulsion on and off.
+inline bool approaching(const Vec3& d, const Vec3& v_m_per_s) { return d.dot(v_m_per_s) < -1e-6 * v_m_per_s.norm(); }
 
 // paper 000 eq. (12): weight of the i-th predicted point, w = exp(-2 |p_REE - p_ES_i|) (metres).
 inline double prediction_weight(const Vec3& p_ree_m, const Vec3& p_es_m) { return std::exp(-2.0 * (p_ree_m - p_es_m).norm()); }

@@ -1,55 +1,81 @@
 #include "haptics/implicit_surface.hpp"
 
+#include "haptics/surface_kernel.hpp"
+
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 namespace pcavr::haptics {
 
 namespace {
 
-// paper 000 eq. (3)-(4) for one point relative to q: returns W and adds W*(p - q) to the sums.
-inline double wendland_term(double dx, double dy, double dz, double inv_R) {
-  // paper 000 eq. (3): r(p) = |REE - p|
-  const double t = std::sqrt(dx * dx + dy * dy + dz * dz) * inv_R;
-  // paper 000 eq. (4): Wendland weight (clamped at R: the index filter is in float)
-  const double a = t < 1.0 ? 1.0 - t : 0.0;
-  const double a2 = a * a;
-  return a2 * a2 * a2 * (35.0 * t * t + 18.0 * t + 3.0);
+// The fastest kernel build this CPU runs (all give the same bits).
+detail::AccumulateFn pick_kernel() {
+#if defined(__x86_64__) || defined(__i386__)
+  if (__builtin_cpu_supports("avx512f"))
+    if (auto f = detail::accumulate_avx512()) return f;
+  if (__builtin_cpu_supports("avx2"))
+    if (auto f = detail::accumulate_avx2()) return f;
+#endif
+  return detail::accumulate_baseline();
 }
+
+const detail::AccumulateFn kKernel = pick_kernel();
 
 }  // namespace
 
+std::string surface_kernel_name() {
+  return kKernel == detail::accumulate_avx512() ? "avx512" : kKernel == detail::accumulate_avx2() ? "avx2" : "baseline";
+}
+
+SurfaceSums& SurfaceSums::operator+=(const SurfaceSums& o) {
+  w += o.w;
+  w_rel += o.w_rel;
+  lo_m = lo_m.cwiseMin(o.lo_m);
+  hi_m = hi_m.cwiseMax(o.hi_m);
+  n += o.n;
+  return *this;
+}
+
+SurfaceAccumulator::SurfaceAccumulator(const Eigen::Vector3f& q_m, double R_m, SumPrecision precision)
+    : q_{q_m.x(), q_m.y(), q_m.z()}, inv_R_(static_cast<float>(1.0 / R_m)), precise_(precision == SumPrecision::kExact) {
+  constexpr float kBig = std::numeric_limits<float>::max();
+  for (int l = 0; l < detail::kSurfaceLanes; ++l) {
+    lanes_.w[l] = lanes_.x[l] = lanes_.y[l] = lanes_.z[l] = 0.0;
+    lanes_.fw[l] = lanes_.fx[l] = lanes_.fy[l] = lanes_.fz[l] = 0.0f;
+    lanes_.n[l] = 0;
+    for (int k = 0; k < 3; ++k) lanes_.lo[k][l] = kBig, lanes_.hi[k][l] = -kBig;
+  }
+}
+
+void SurfaceAccumulator::add(const float* x_m, const float* y_m, const float* z_m, std::size_t n) {
+  if (n) kKernel(lanes_, q_, inv_R_, false, 0.0f, precise_, x_m, y_m, z_m, n);
+}
+
+void SurfaceAccumulator::add_within(float r2_m2, const float* x_m, const float* y_m, const float* z_m, std::size_t n) {
+  if (n) kKernel(lanes_, q_, inv_R_, true, r2_m2, precise_, x_m, y_m, z_m, n);
+}
+
+SurfaceSums SurfaceAccumulator::totals() const {
+  // Lane order is fixed, so the totals are too.
+  SurfaceSums s;
+  for (int l = 0; l < detail::kSurfaceLanes; ++l) {
+    // One of the two sets is zero: each accumulator uses one precision.
+    s.w += lanes_.w[l] + lanes_.fw[l];
+    s.w_rel += Vec3(lanes_.x[l] + lanes_.fx[l], lanes_.y[l] + lanes_.fy[l], lanes_.z[l] + lanes_.fz[l]);
+    s.n += static_cast<std::uint32_t>(lanes_.n[l]);
+    s.lo_m = s.lo_m.cwiseMin(Eigen::Vector3f(lanes_.lo[0][l], lanes_.lo[1][l], lanes_.lo[2][l]));
+    s.hi_m = s.hi_m.cwiseMax(Eigen::Vector3f(lanes_.hi[0][l], lanes_.hi[1][l], lanes_.hi[2][l]));
+  }
+  return s;
+}
+
 void accumulate_surface(SurfaceSums& s, const Eigen::Vector3f& q_m, double R_m, const float* x_m, const float* y_m,
                         const float* z_m, std::size_t n) {
-  const double inv_R = 1.0 / R_m;
-  const double qx = q_m.x(), qy = q_m.y(), qz = q_m.z();
-  // Vectorised reduction (lane-wise partial sums; the order is fixed for a given block, so the
-  // results are deterministic).
-  double sw = 0, sx = 0, sy = 0, sz = 0;
-  float lx = s.lo_m.x(), ly = s.lo_m.y(), lz = s.lo_m.z(), hx = s.hi_m.x(), hy = s.hi_m.y(), hz = s.hi_m.z();
-#pragma omp simd reduction(+ : sw, sx, sy, sz)
-  for (std::size_t i = 0; i < n; ++i) {
-    const double dx = x_m[i] - qx, dy = y_m[i] - qy, dz = z_m[i] - qz;
-    const double w = wendland_term(dx, dy, dz, inv_R);
-    sw += w;
-    sx += w * dx;
-    sy += w * dy;
-    sz += w * dz;
-  }
-  // paper 000 eq. (7): X/Y/Z_lim of the points used
-  for (std::size_t j = 0; j < n; ++j) {
-    lx = std::min(lx, x_m[j]);
-    ly = std::min(ly, y_m[j]);
-    lz = std::min(lz, z_m[j]);
-    hx = std::max(hx, x_m[j]);
-    hy = std::max(hy, y_m[j]);
-    hz = std::max(hz, z_m[j]);
-  }
-  s.w += sw;
-  s.w_rel += Vec3(sx, sy, sz);
-  s.lo_m = Eigen::Vector3f(lx, ly, lz);
-  s.hi_m = Eigen::Vector3f(hx, hy, hz);
-  s.n += static_cast<std::uint32_t>(n);
+  SurfaceAccumulator a(q_m, R_m);
+  a.add(x_m, y_m, z_m, n);
+  s += a.totals();
 }
 
 LocalSurface surface_from_sums(const SurfaceSums& s, const Vec3& q_m, double degenerate_m) {

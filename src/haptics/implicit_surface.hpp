@@ -6,8 +6,10 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <string>
 
 #include "core/math.hpp"
+#include "haptics/surface_kernel.hpp"
 
 namespace pcavr::haptics {
 
@@ -28,12 +30,44 @@ struct SurfaceSums {
   Eigen::Vector3f lo_m = Eigen::Vector3f::Constant(std::numeric_limits<float>::max());   // X/Y/Z_lim
   Eigen::Vector3f hi_m = Eigen::Vector3f::Constant(-std::numeric_limits<float>::max());
   std::uint32_t n = 0;                      // points within R
+  SurfaceSums& operator+=(const SurfaceSums& o);
 };
 
-// Adds one SoA block of points (already within R of q) to `s`: eq. (3)-(4) per point, the sums
-// of eq. (5)-(6) and the bounds of eq. (7).
+// The sums of one query point, gathered run by run in lanes (so that a run of points costs one
+// vectorised pass, whatever the instruction set) and reduced once by totals(): eq. (3)-(4) per
+// point, the sums of eq. (5)-(6) and the bounds of eq. (7).
+//
+// Precision: kExact sums every term in double, so the result does not depend on how the index
+// splits the points into runs (back-ends agree to ~1e-15) -- what a stiff regional constraint
+// needs (K = 800 N/m turns 1 nm into 0.8 uN). kFast sums in float lanes (about 3x faster,
+// ~1e-7 relative, i.e. nanometres on a 5 cm query): enough for guidance, whose force changes by
+// ~0.04 uN per nm.
+enum class SumPrecision { kExact, kFast };
+
+class SurfaceAccumulator {
+ public:
+  SurfaceAccumulator(const Eigen::Vector3f& q_m, double R_m, SumPrecision precision = SumPrecision::kExact);
+  // A run of points already within R of q.
+  void add(const float* x_m, const float* y_m, const float* z_m, std::size_t n);
+  // A run of candidates of which only those within cloud::within_radius() of q for the squared
+  // radius r2_m2 count, tested branch-free in the same pass.
+  void add_within(float r2_m2, const float* x_m, const float* y_m, const float* z_m, std::size_t n);
+  SurfaceSums totals() const;
+
+ private:
+  float q_[3];
+  float inv_R_;
+  bool precise_;
+  detail::SurfaceLanes lanes_;
+};
+
+// One-off form: adds one run of points (already within R of q) to `s`.
 void accumulate_surface(SurfaceSums& s, const Eigen::Vector3f& q_m, double R_m, const float* x_m, const float* y_m,
                         const float* z_m, std::size_t n);
+
+// The build of the accumulation kernel this CPU runs: "avx512", "avx2" or "baseline" (all give
+// bit-identical sums).
+std::string surface_kernel_name();
 
 struct LocalSurface {
   bool valid = false;            // some weight and a defined normal

@@ -75,7 +75,7 @@ struct DeviceSettings {
 
 struct IndexSettings {
   std::string backend = "pcavr";
-  double cell_size_m = 0.02;
+  double cell_size_m = 0.05;  // = R_l: a guidance query touches at most 3x3x3 cells
   double octree_resolution_m = 0.02;
 
   template <class V>

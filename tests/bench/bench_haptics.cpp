@@ -9,13 +9,16 @@
 #include <algorithm>
 #include <cstdlib>
 #include <chrono>
+#include <cmath>
 #include <map>
+#include <utility>
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "haptics/engine.hpp"
 #include "haptics/procedural_cloud.hpp"
+#include "haptics/surface_kernel.hpp"
 
 namespace {
 
@@ -62,7 +65,8 @@ std::vector<Vec3> obstacle_path() {
 
 void BM_IndexBuild(benchmark::State& state, std::string backend) {
   const auto& c = table_cloud(static_cast<int>(state.range(0)));
-  auto index = cloud::make_spatial_index(cloud::parse_backend(backend, "bench"), 0.02, 0.02);
+  const haptics::IndexSettings is = settings_for(backend).index;
+  auto index = cloud::make_spatial_index(cloud::parse_backend(backend, "bench"), is.cell_size_m, is.octree_resolution_m);
   std::vector<std::uint8_t> slot(c.size());
   for (std::size_t i = 0; i < c.size(); ++i) slot[i] = static_cast<std::uint8_t>(c.label[i]);
   for (auto _ : state) {
@@ -114,7 +118,37 @@ void BM_HapticTick(benchmark::State& state, std::string backend) {
   state.counters["path_within_Rl"] = double(near) / double(path.size());
 }
 
+// One build of the implicit-surface kernel (exact: double sums; fast: float per run) over a run of `points` candidates within 6 cm of the
+// query, of which those within 5 cm count (as in a guidance query): time per candidate.
+void BM_SurfaceKernel(benchmark::State& state, haptics::detail::AccumulateFn kernel, bool precise) {
+  const std::size_t n = static_cast<std::size_t>(state.range(0));
+  std::vector<float> x(n), y(n), z(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double a = 0.37 * double(i), r = 0.06 * std::sqrt((double(i) + 0.5) / double(n));
+    x[i] = static_cast<float>(r * std::cos(a)), y[i] = static_cast<float>(r * std::sin(a)), z[i] = 0.01f;
+  }
+  haptics::detail::SurfaceLanes lanes{};
+  const float q[3] = {0, 0, 0};
+  for (auto _ : state) {
+    kernel(lanes, q, 1.0f / 0.05f, true, 0.05f * 0.05f, precise, x.data(), y.data(), z.data(), n);
+    benchmark::DoNotOptimize(lanes);
+  }
+  // Seconds per point (shown with an SI prefix: 1.7n = 1.7 ns).
+  state.counters["s_per_point"] = benchmark::Counter(double(n), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
 void register_all() {
+  const std::pair<const char*, haptics::detail::AccumulateFn> kernels[] = {
+      {"baseline", haptics::detail::accumulate_baseline()},
+      {"avx2", __builtin_cpu_supports("avx2") ? haptics::detail::accumulate_avx2() : nullptr},
+      {"avx512", __builtin_cpu_supports("avx512f") ? haptics::detail::accumulate_avx512() : nullptr}};
+  for (const auto& [name, fn] : kernels)
+    for (const bool precise : {true, false})
+      if (fn)
+        benchmark::RegisterBenchmark((std::string("BM_SurfaceKernel/") + name + (precise ? "/exact" : "/fast")).c_str(), BM_SurfaceKernel, fn,
+                                     precise)
+            ->Arg(16)
+            ->Arg(1024);
   for (const std::string b : {"pcavr", "pcl_kdtree", "pcl_octree"}) {
     // Names come out as BM_IndexBuild/<backend>/<points> (the Arg is appended).
     benchmark::RegisterBenchmark(("BM_IndexBuild/" + b).c_str(), BM_IndexBuild, b)

@@ -1,4 +1,5 @@
-pcavr_add_module_tests(haptics)
+# test_engine_kinect.cpp renders the work cell through the synthetic Kinect (sensor, sim).
+pcavr_add_module_tests(haptics DEPS pcavr::sensor pcavr::sim)
 # The probe command end to end: the test runs the pcavr executable.
 if(TARGET haptics_probe_command AND TARGET pcavr)
   add_dependencies(haptics_probe_command pcavr)

@@ -53,7 +53,9 @@ TEST(Laff, RepulsionPushesAwayOnlyWhileApproaching) {
   const Vec3 towards = laff_repulsion(*index, 1u, g, p, Vec3(0.01, 0, -0.05), &pred);
   EXPECT_GT(towards.z(), 0.0);
   EXPECT_NEAR(towards.z(), sigmoid_gradient_magnitude(0.02, g.gamma_per_m), 1e-6 * g.gamma_per_m);
-  EXPECT_NEAR(towards.head<2>().norm(), 0.0, 1e-9);
+  // Straight off the plane: no tangential part beyond the float rounding of the guidance sums
+  // (SumPrecision::kFast, ~1e-7 relative).
+  EXPECT_LT(towards.head<2>().norm(), 1e-6 * towards.norm());
   EXPECT_EQ(pred, 0);  // nothing ahead of a single plane
   EXPECT_EQ(laff_repulsion(*index, 1u, g, p, Vec3::Zero(), &pred), Vec3::Zero());            // standing still
   EXPECT_EQ(laff_repulsion(*index, 1u, g, p, Vec3(0.05, 0.0, 0.05), &pred), Vec3::Zero());   // moving away
