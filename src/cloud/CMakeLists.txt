@@ -6,3 +6,11 @@ pcavr_module(cloud SOURCES ${pcavr_cloud_sources} DEPS pcavr::core)
 target_include_directories(pcavr_cloud SYSTEM PRIVATE ${PCL_INCLUDE_DIRS})
 target_compile_definitions(pcavr_cloud PRIVATE ${PCL_DEFINITIONS})
 target_link_libraries(pcavr_cloud PRIVATE pcl_common pcl_io pcl_kdtree pcl_octree pcl_search pcl_filters ${OpenCV_LIBS})
+# The 5x5x5 median's row kernel, built once per instruction-set level and picked at run time
+# (exact operations only: every build gives the same bits). -Wno-psabi: GCC's note on wide
+# vector arguments, which never cross these files.
+set_source_files_properties(median_kernel_baseline.cpp PROPERTIES COMPILE_OPTIONS "-Wno-psabi")
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  set_source_files_properties(median_kernel_avx2.cpp PROPERTIES COMPILE_OPTIONS "-Wno-psabi;-mavx2")
+  set_source_files_properties(median_kernel_avx512.cpp PROPERTIES COMPILE_OPTIONS "-Wno-psabi;-mavx512f")
+endif()

@@ -2,10 +2,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 #include <thread>
 
+#include "cloud/median_kernel.hpp"
 #include "core/error.hpp"
+#include "core/simd.hpp"
 
 namespace pcavr::cloud {
 
@@ -67,24 +71,8 @@ std::size_t pass_through(OrganizedCloud& cloud, const Eigen::Isometry3d& T_base_
 
 namespace {
 
-// Median of z[0..n) (n <= 25, z has room for 32) by ranks: rank_i = #{z_j < z_i} + #{j < i:
-// z_j = z_i}; branch-free inner loops the compiler vectorises (faster than nth_element at
-// this size). Even n: the mean of the two middle values.
-inline float median_of(float* z, int n) {
-  for (int k = n; k < 32; ++k) z[k] = std::numeric_limits<float>::infinity();
-  const int lo = (n - 1) / 2, hi = n / 2;
-  float a = 0, b = 0;
-  for (int i = 0; i < n; ++i) {
-    const float zi = z[i];
-    // Ties are broken by index: values before i count when equal too.
-    int rank = 0;
-    for (int j = 0; j < i; ++j) rank += z[j] <= zi;
-    for (int j = i + 1; j < 32; ++j) rank += z[j] < zi;
-    a = rank == lo ? zi : a;
-    b = rank == hi ? zi : b;
-  }
-  return 0.5f * (a + b);
-}
+// The fastest build of the median row kernel this CPU runs (all give the same bits).
+const detail::MedianRowFn kMedianRow = pick_kernel(detail::median_row_baseline(), detail::median_row_avx2(), detail::median_row_avx512());
 
 }  // namespace
 
@@ -97,9 +85,9 @@ std::size_t median_filter_5x5x5(const OrganizedCloud& in, OrganizedCloud& out, d
   out.p_cam_m.resize(N);
   out.rgb = in.rgb;
   out.valid = 0;
-  // A contiguous depth image (NaN for holes) with a 2-pixel NaN border: the 5x5 window needs no
-  // bounds checks and reads 5 short contiguous runs.
-  const int P = W + 4;
+  // A contiguous depth image (NaN for holes) with a 2-pixel NaN border and 16 more NaN columns
+  // on the right: the kernel reads whole vectors past the last pixel without bounds checks.
+  const int P = W + 4 + 16;
   std::vector<float> zpad;
   zpad.assign(static_cast<std::size_t>(P) * (H + 4), std::numeric_limits<float>::quiet_NaN());
   for (int v = 0; v < H; ++v)
@@ -108,33 +96,21 @@ std::size_t median_filter_5x5x5(const OrganizedCloud& in, OrganizedCloud& out, d
   const float half = static_cast<float>(2.5 * bin_m);
   // Rows [v0, v1); every pixel is independent, so the result does not depend on the split.
   auto rows = [&](int v0, int v1, std::size_t& removed, std::size_t& valid) {
-    alignas(32) float zs[32];
+    std::vector<float> zm(static_cast<std::size_t>(W));
+    std::vector<std::int32_t> n(static_cast<std::size_t>(W));
     for (int v = v0; v < v1; ++v) {
+      kMedianRow(zpad.data() + static_cast<std::size_t>(v + 2) * P + 2, P, W, half, zm.data(), n.data());
       for (int u = 0; u < W; ++u) {
         const std::size_t i = static_cast<std::size_t>(v) * W + u;
-        const float* c = zpad.data() + static_cast<std::size_t>(v + 2) * P + u + 2;
-        const float zc = *c;
-        if (std::isnan(zc)) {
+        if (n[u] == 0) {  // no centre depth
           out.p_cam_m[i] = kNaN3;
-          continue;
-        }
-        int n = 0;
-        for (int dv = -2; dv <= 2; ++dv) {
-          const float* row = c + dv * P;
-          for (int du = -2; du <= 2; ++du) {
-            const float z = row[du];
-            zs[n] = z;
-            n += std::abs(z - zc) <= half;  // NaN compares false: holes are skipped
-          }
-        }
-        if (n < min_support) {
+        } else if (n[u] < min_support) {
           out.p_cam_m[i] = kNaN3;
           ++removed;
-          continue;
+        } else {
+          out.p_cam_m[i] = in.p_cam_m[i] * (zm[u] / in.p_cam_m[i].z());  // along the pixel's own ray
+          ++valid;
         }
-        const float zm = median_of(zs, n);
-        out.p_cam_m[i] = in.p_cam_m[i] * (zm / zc);  // along the pixel's own ray
-        ++valid;
       }
     }
   };

@@ -312,11 +312,17 @@ void ConstraintModel::update_cloud(const cloud::PointCloud& c, const std::vector
     forbidden_mask_ = obstacle_mask_ = 1u;
   } else {
     // kLabelNone -> slot 0; other labels -> 1..31 in ascending order (the rest share 31).
+    // Neighbouring points mostly share a label, so the map is consulted only when it changes.
     std::map<std::int32_t, int> slot_of;
-    for (std::size_t i = 0; i < c.size(); ++i) slot_of.emplace(c.label[i], 0);
+    for (std::size_t i = 0; i < c.size(); ++i)
+      if (i == 0 || c.label[i] != c.label[i - 1]) slot_of.emplace(c.label[i], 0);
     int next = 1;
     for (auto& [label, s] : slot_of) s = label == cloud::kLabelNone ? 0 : std::min(next++, kMaxSlots - 1);
-    for (std::size_t i = 0; i < c.size(); ++i) slot_[i] = static_cast<std::uint8_t>(slot_of[c.label[i]]);
+    std::uint8_t last_slot = 0;
+    for (std::size_t i = 0; i < c.size(); ++i) {
+      if (i == 0 || c.label[i] != c.label[i - 1]) last_slot = static_cast<std::uint8_t>(slot_of[c.label[i]]);
+      slot_[i] = last_slot;
+    }
     for (const auto& [label, s] : slot_of) {
       const bool is_target = std::find(targets.begin(), targets.end(), label) != targets.end();
       if (!is_target || settings_.regional.target_forbidden) forbidden_mask_ |= 1u << s;

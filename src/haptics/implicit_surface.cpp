@@ -1,5 +1,6 @@
 #include "haptics/implicit_surface.hpp"
 
+#include "core/simd.hpp"
 #include "haptics/surface_kernel.hpp"
 
 #include <algorithm>
@@ -11,17 +12,8 @@ namespace pcavr::haptics {
 namespace {
 
 // The fastest kernel build this CPU runs (all give the same bits).
-detail::AccumulateFn pick_kernel() {
-#if defined(__x86_64__) || defined(__i386__)
-  if (__builtin_cpu_supports("avx512f"))
-    if (auto f = detail::accumulate_avx512()) return f;
-  if (__builtin_cpu_supports("avx2"))
-    if (auto f = detail::accumulate_avx2()) return f;
-#endif
-  return detail::accumulate_baseline();
-}
-
-const detail::AccumulateFn kKernel = pick_kernel();
+const detail::AccumulateFn kKernel =
+    pick_kernel(detail::accumulate_baseline(), detail::accumulate_avx2(), detail::accumulate_avx512());
 
 }  // namespace
 

@@ -67,23 +67,29 @@ void FramePipeline::process(sim::World& world, Rng& rng, FrameResult& out) {
   const int W = out.K.width, H = out.K.height;
   const std::size_t N = static_cast<std::size_t>(W) * H;
 
+  // The true body of every pixel: for the checks, and for the ids self-filter.
+  const bool need_ids = s_.ground_truth || s_.self_filter == "ids";
   auto t0 = clock::now();
   renderer_.render(m, d, out.clean);
   out.times.render = seconds_since(t0);
   t0 = clock::now();
-  cloud::LabelImage geom_id;
-  renderer_.render_segmentation(m, d, geom_id);
-  const cloud::LabelImage body_clean = geom_to_body(m, geom_id);
+  cloud::LabelImage body_clean;
+  if (need_ids) {
+    cloud::LabelImage geom_id;
+    renderer_.render_segmentation(m, d, geom_id);
+    body_clean = geom_to_body(m, geom_id);
+  }
   out.times.segmentation_render = seconds_since(t0);
 
   t0 = clock::now();
   std::vector<std::int32_t> source;
-  out.noise = apply_kinect_noise(out.clean.depth, out.K, s_.kinect.noise, rng, out.depth, &source, s_.threads);
+  out.noise = apply_kinect_noise(out.clean.depth, out.K, s_.kinect.noise, rng, out.depth, need_ids ? &source : nullptr, s_.threads);
   out.body_id.width = W;
   out.body_id.height = H;
   out.body_id.id.assign(N, -1);
-  for (std::size_t i = 0; i < N; ++i)
-    if (source[i] >= 0) out.body_id.id[i] = body_clean.id[static_cast<std::size_t>(source[i])];
+  if (need_ids)
+    for (std::size_t i = 0; i < N; ++i)
+      if (source[i] >= 0) out.body_id.id[i] = body_clean.id[static_cast<std::size_t>(source[i])];
   out.times.noise = seconds_since(t0);
 
   // Registration, paper 000 eq. (1).
@@ -92,18 +98,25 @@ void FramePipeline::process(sim::World& world, Rng& rng, FrameResult& out) {
   cloud::MarkerSpec spec;
   spec.id = s_.marker_id;
   spec.side_m = s_.marker_side_m;
-  auto det = cloud::detect_marker(out.clean.rgb, out.K, spec);
   TouchError touch{s_.touch_sigma_m, s_.touch_yaw_sigma_deg * M_PI / 180.0};
   if (!T_base_marker_measured_) T_base_marker_measured_ = measured_marker_pose_base(m, d, touch, rng);
   const Iso3 T_base_marker = *T_base_marker_measured_;
-  out.marker_found = det.has_value();
-  if (det) {
-    if (s_.refine_marker_with_depth) cloud::refine_marker_with_depth(*det, out.depth, out.K, spec);
-    out.T_base_cam_est = cloud::register_camera(det->T_cam_marker, T_base_marker);
+  if (!s_.ground_truth && registration_) {
+    // The camera is registered once, as in the papers' set-up; later frames reuse it.
+    out.marker_found = registration_->marker_found;
+    out.T_base_cam_est = registration_->T_base_cam;
   } else {
-    out.T_base_cam_est = out.T_base_cam_true;
-    out.warning = "marker not detected: the cloud is registered with the true camera pose";
+    auto det = cloud::detect_marker(out.clean.rgb, out.K, spec);
+    out.marker_found = det.has_value();
+    if (det) {
+      if (s_.refine_marker_with_depth) cloud::refine_marker_with_depth(*det, out.depth, out.K, spec);
+      out.T_base_cam_est = cloud::register_camera(det->T_cam_marker, T_base_marker);
+    } else {
+      out.T_base_cam_est = out.T_base_cam_true;
+    }
+    registration_ = Registration{out.marker_found, out.T_base_cam_est};
   }
+  if (!out.marker_found) out.warning = "marker not detected: the cloud is registered with the true camera pose";
   out.registration_error = cloud::pose_error(out.T_base_cam_est, out.T_base_cam_true);
   out.times.registration = seconds_since(t0);
 
@@ -146,11 +159,12 @@ void FramePipeline::process(sim::World& world, Rng& rng, FrameResult& out) {
   for (std::int32_t b : true_body)
     if (b >= 0 && static_cast<std::size_t>(b) < is_arm.size() && is_arm[b]) ++out.robot_points_true;
   std::vector<bool> keep_ids, keep_model;
-  {
+  out.removed_self_ids = out.removed_self_model = 0;
+  if (s_.ground_truth || s_.self_filter == "ids") {
     cloud::PointCloud tmp = out.cloud;
     out.removed_self_ids = cloud::self_filter_ids(tmp, true_body, is_arm, &keep_ids);
   }
-  {
+  if (s_.ground_truth || s_.self_filter == "model") {
     cloud::PointCloud tmp = out.cloud;
     out.removed_self_model =
         cloud::self_filter_model(tmp, arm_primitives(m, d, is_arm, s_.self_filter_margin_m), &keep_model);
@@ -177,6 +191,7 @@ void FramePipeline::process(sim::World& world, Rng& rng, FrameResult& out) {
 
   // Per-object IoU over the final cloud's pixels: true body vs best-overlapping cluster.
   out.objects.clear();
+  if (!s_.ground_truth) return;
   for (const std::string& name : objects_) {
     ObjectTruth o;
     o.name = name;

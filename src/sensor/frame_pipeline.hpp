@@ -62,10 +62,15 @@ struct PipelineSettings {
   double marker_side_m = 0.100;
   int marker_id = 0;
   SegmentationSettings segmentation;
+  // Every frame: the checks against MuJoCo (segmentation render, per-object IoU, both
+  // self-filters' counts) and a fresh marker detection. Off (the closed loop, which uses only the
+  // cloud), the camera is registered on the first frame and the checks are skipped.
+  bool ground_truth = true;
 
   template <class V>
   void visit(V& v) {
     v("kinect", kinect, "camera and noise model");
+    v("ground_truth", ground_truth, "check every frame against MuJoCo and re-register the camera");
     v("workspace_min_base_m", workspace_min_base_m, "pass-through box minimum, base frame (m)");
     v("workspace_max_base_m", workspace_max_base_m, "pass-through box maximum, base frame (m)");
     v("median_bin_m", median_bin_m, "depth bin of the 5x5x5 median filter (m)", config::Range{1e-4, 1.0});
@@ -137,6 +142,11 @@ class FramePipeline {
   OffscreenRenderer renderer_;
   std::vector<std::string> objects_;  // bodies checked for IoU: obstacle_*, target_*
   std::optional<Iso3> T_base_marker_measured_;  // the touch measurement, taken once
+  struct Registration {
+    bool marker_found;
+    Iso3 T_base_cam;
+  };
+  std::optional<Registration> registration_;  // the last one (reused without ground_truth)
 };
 
 }  // namespace pcavr::sensor

@@ -63,6 +63,15 @@ World World::load(const std::string& scene_path) {
 
 World::World(mjModel* m, mjData* d, std::string path) : m_(m), d_(d), path_(std::move(path)) {}
 
+World World::clone() const {
+  mjModel* m = mj_copyModel(nullptr, m_);
+  mjData* d = mj_makeData(m);
+  mj_copyData(d, m, d_);
+  World w(m, d, path_);
+  w.arm_ = arm_;
+  return w;
+}
+
 World::World(World&& o) noexcept
     : m_(std::exchange(o.m_, nullptr)), d_(std::exchange(o.d_, nullptr)), path_(std::move(o.path_)), arm_(std::move(o.arm_)) {}
 

@@ -40,6 +40,9 @@ class World {
   // Loads an MJCF scene. A missing or malformed file, or a scene without the arm's named parts,
   // throws InputError naming the file, with MuJoCo's own message.
   static World load(const std::string& scene_path);
+  // An independent copy of the model and its current data (e.g. for a camera thread that renders
+  // a snapshot while the physics steps on).
+  World clone() const;
 
   World(World&& other) noexcept;
   World& operator=(World&& other) noexcept;

@@ -133,7 +133,7 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
   SceneCloud cloud_now;
   if (kinect) {
     camera = std::make_unique<KinectCloud>(world, resolve_data_path(sc.cloud.kinect_config).string(),
-                                           static_cast<std::uint64_t>(sc.seed));
+                                           static_cast<std::uint64_t>(sc.seed), sc.cloud.concurrent);
     mj_forward(world.model(), world.data());  // kinematics of the start state for the render
     const std::string warning = camera->capture(world, res.goal_m, cloud_now);
     if (!warning.empty()) std::fprintf(stderr, "pcavr: camera: %s\n", warning.c_str());
@@ -205,10 +205,15 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
 
     world.begin_step();
     const Vec3 ree = world.tcp_position_m();
-    if (frame_every > 0 && k > 0 && k % frame_every == 0) {  // a new camera frame: rebuild the cloud
-      camera->capture(world, res.goal_m, cloud_now);
-      model.update_cloud(cloud_now.cloud, cloud_now.clusters);
-      ++res.metrics.camera_frames;
+    if (frame_every > 0 && k > 0 && k % frame_every == 0) {
+      // Camera tick: the frame captured one period ago arrives (its processing ran meanwhile,
+      // on the camera's thread), and the next one is captured.
+      if (camera->pending()) {
+        camera->collect(cloud_now);
+        model.update_cloud(cloud_now.cloud, cloud_now.clusters);
+        ++res.metrics.camera_frames;
+      }
+      camera->begin(world, res.goal_m);
     }
     if (video && k % video_every == 0) video->frame(world, cloud_now.cloud, hip, proxy, out.f_device_N, t);
     bool pressing = false;

@@ -41,7 +41,7 @@ struct RunMetrics {
   double hand_effort_Ns = 0;        // simulated operator: integral of |hand force|
   double final_distance_m = 0;      // slave tool centre to the goal at the end
   std::size_t cloud_points = 0;
-  long camera_frames = 0;           // live Kinect frames processed after the first
+  long camera_frames = 0;           // live Kinect frames delivered after the first (each one camera period after its capture)
   // Press tasks: contact onset from the force, rendered vs true contact force (contact units),
   // affRLS's stiffness at the end against the plate's.
   double contact_onset_s = -1;

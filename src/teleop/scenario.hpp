@@ -62,6 +62,7 @@ struct CloudSourceSettings {
   std::string source = "scene";   // scene: exact surfaces sampled from MuJoCo; kinect: rendered
   double rate_hz = 30.0;          // kinect: camera and cloud update rate
   bool static_cloud = true;       // kinect: capture once at the start (the papers' static cloud)
+  bool concurrent = true;         // kinect, live: process frames on a second thread (same outputs)
   std::string kinect_config = "config/sensor/kinect_v1.yaml";  // kinect: camera, noise, pipeline
   SceneCloudSettings scene;
 
@@ -71,6 +72,7 @@ struct CloudSourceSettings {
     v("source", source, "cloud source", config::Choices{{"scene", "kinect"}});
     v("rate_hz", rate_hz, "camera update rate (Hz)", Range{0.1, 120.0});
     v("static_cloud", static_cloud, "capture the cloud once at the start");
+    v("concurrent", concurrent, "live camera frames on a second thread (identical outputs)");
     v("kinect_config", kinect_config, "synthetic Kinect pipeline settings");
     v("scene", scene, "scene-sampled cloud");
   }

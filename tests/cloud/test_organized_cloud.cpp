@@ -1,10 +1,17 @@
 // Organised cloud from depth, pass-through and the 5x5x5 median (paper 000, Point cloud pre-filter).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstring>
 #include <limits>
+#include <random>
+#include <vector>
 
+#include "cloud/median_kernel.hpp"
 #include "cloud/organized_cloud.hpp"
+#include "core/rng.hpp"
 
 namespace pcavr::cloud {
 namespace {
@@ -124,6 +131,90 @@ TEST(OrganizedCloud, MedianOnTwoThreadsEqualsOneThread) {
   EXPECT_EQ(a.valid, b.valid);
   for (std::size_t i = 0; i < a.p_cam_m.size(); ++i)
     EXPECT_TRUE(a.p_cam_m[i] == b.p_cam_m[i] || (std::isnan(a.p_cam_m[i].z()) && std::isnan(b.p_cam_m[i].z())));
+}
+
+// Brute force: the window depths within 2.5 bins of the centre, sorted, their middle (mean of the
+// two middle ones for an even count).
+float brute_median(const DepthImage& d, int u, int v, float half, int* n) {
+  std::vector<float> z;
+  const float zc = d.at(u, v);
+  for (int dv = -2; dv <= 2; ++dv)
+    for (int du = -2; du <= 2; ++du) {
+      const int uu = u + du, vv = v + dv;
+      if (uu < 0 || vv < 0 || uu >= d.width || vv >= d.height) continue;
+      const float zz = d.at(uu, vv);
+      if (zz > 0 && std::abs(zz - zc) <= half) z.push_back(zz);
+    }
+  std::sort(z.begin(), z.end());
+  *n = static_cast<int>(z.size());
+  return z.empty() ? 0.0f : 0.5f * (z[(z.size() - 1) / 2] + z[z.size() / 2]);
+}
+
+TEST(OrganizedCloud, MedianEqualsBruteForce) {
+  // Noisy depth with holes and steps; widths that are not a multiple of the vector width.
+  for (const int W : {37, 64, 83}) {
+    DepthImage d;
+    d.width = W;
+    d.height = 29;
+    Rng rng = make_rng(static_cast<std::uint64_t>(W));
+    std::uniform_real_distribution<float> noise(-0.02f, 0.02f);
+    std::uniform_int_distribution<int> hole(0, 9);
+    for (int v = 0; v < d.height; ++v)
+      for (int u = 0; u < W; ++u) d.z_m.push_back(hole(rng) == 0 ? 0.0f : (u < W / 2 ? 1.0f : 1.2f) + noise(rng));
+    const Intrinsics K{W, 29, 50, 50, 0.5 * (W - 1), 14.0};
+    OrganizedCloud c, m;
+    depth_to_organized(d, nullptr, K, c);
+    median_filter_5x5x5(c, m, 0.01, 5, 1);
+    int checked = 0, even = 0;
+    for (int v = 0; v < d.height; ++v)
+      for (int u = 0; u < W; ++u) {
+        const std::size_t i = static_cast<std::size_t>(v) * W + u;
+        if (!(d.z_m[i] > 0)) {
+          EXPECT_FALSE(m.is_valid(i));
+          continue;
+        }
+        int n = 0;
+        const float zm = brute_median(d, u, v, 0.025f, &n);
+        if (n < 5) {
+          EXPECT_FALSE(m.is_valid(i)) << u << "," << v;
+          continue;
+        }
+        ASSERT_TRUE(m.is_valid(i)) << u << "," << v;
+        EXPECT_FLOAT_EQ(m.p_cam_m[i].z(), zm) << u << "," << v << " n " << n;
+        ++checked;
+        even += n % 2 == 0;
+      }
+    EXPECT_GT(checked, W * 20);
+    EXPECT_GT(even, 20);  // both middles exercised
+  }
+}
+
+TEST(OrganizedCloud, EveryMedianKernelBuildGivesTheSameBits) {
+  std::vector<detail::MedianRowFn> builds = {detail::median_row_baseline()};
+#if defined(__x86_64__)
+  if (detail::median_row_avx2() && __builtin_cpu_supports("avx2")) builds.push_back(detail::median_row_avx2());
+  if (detail::median_row_avx512() && __builtin_cpu_supports("avx512f")) builds.push_back(detail::median_row_avx512());
+#endif
+  // A padded image as median_filter_5x5x5() builds it: 2 NaN columns/rows around, 16 more on the right.
+  const int W = 53, H = 9, P = W + 20;
+  std::vector<float> z(static_cast<std::size_t>(P) * (H + 4), std::numeric_limits<float>::quiet_NaN());
+  Rng rng = make_rng(5);
+  std::uniform_real_distribution<float> u01(0.0f, 1.0f);
+  for (int v = 0; v < H; ++v)
+    for (int u = 0; u < W; ++u) z[static_cast<std::size_t>(v + 2) * P + u + 2] = u01(rng) < 0.15f ? NAN : 1.0f + 0.05f * u01(rng);
+  std::vector<std::vector<float>> med(builds.size(), std::vector<float>(W));
+  std::vector<std::vector<std::int32_t>> cnt(builds.size(), std::vector<std::int32_t>(W));
+  for (int v = 0; v < H; ++v) {
+    for (std::size_t b = 0; b < builds.size(); ++b) builds[b](z.data() + static_cast<std::size_t>(v + 2) * P + 2, P, W, 0.025f, med[b].data(), cnt[b].data());
+    for (std::size_t b = 1; b < builds.size(); ++b) {
+      EXPECT_EQ(cnt[b], cnt[0]) << "row " << v << " build " << b;
+      for (int u = 0; u < W; ++u)
+        if (cnt[0][u] > 0) {
+          EXPECT_EQ(std::memcmp(&med[b][u], &med[0][u], sizeof(float)), 0) << u;
+        }
+    }
+  }
+  std::printf("median kernel builds compared: %zu\n", builds.size());
 }
 
 TEST(OrganizedCloud, BaseCloudIsEquationOneTransformOfTheCameraPoints) {

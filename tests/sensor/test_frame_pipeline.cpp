@@ -47,6 +47,26 @@ TEST_F(Workcell, RegistrationWithNoiseWithin5mmAndHalfDegree) {
   EXPECT_LE(r.registration_error.rotation_deg, 0.5);
 }
 
+TEST_F(Workcell, WithoutGroundTruthTheCloudIsTheSameAndTheChecksAreSkipped) {
+  PipelineSettings s;
+  s.touch_sigma_m = 0.0005;
+  const FrameResult with = run(s, 3);
+  s.ground_truth = false;
+  FramePipeline p(*world_, s);
+  Rng rng = make_rng(3);
+  FrameResult first, second;
+  p.process(*world_, rng, first);
+  p.process(*world_, rng, second);  // registered once: the first frame's camera pose is reused
+  ASSERT_TRUE(first.marker_found && second.marker_found);
+  EXPECT_EQ(first.cloud.p_m, with.cloud.p_m);
+  EXPECT_EQ(first.cloud.label, with.cloud.label);
+  EXPECT_TRUE(first.objects.empty());
+  EXPECT_TRUE(second.T_base_cam_est.isApprox(first.T_base_cam_est, 0.0));
+  EXPECT_GT(second.cloud.size(), 20000u);
+  EXPECT_NE(second.cloud.p_m, first.cloud.p_m);  // new noise
+  EXPECT_FALSE(with.objects.empty());
+}
+
 TEST_F(Workcell, RegistrationWithoutNoiseWithinHalfMillimetre) {
   for (bool refine : {false, true}) {
     PipelineSettings s;

@@ -85,6 +85,27 @@ TEST(Loop, SyntheticKinectCloudDrivesTheConstraints) {
   }
 }
 
+TEST(Loop, LiveCameraOnASecondThreadGivesTheSameRunAsInline) {
+  // Frames are delivered one camera period after capture, whatever the thread's timing.
+  std::vector<RunResult> runs;
+  for (const char* concurrent : {"true", "false"}) {
+    const Scenario sc = load_scenario("config/scenarios/paper000_T2_env2.yaml",
+                                      {"cloud.source=kinect", "cloud.static_cloud=false", "duration_s=0.5", "stop_when_done=false",
+                                       std::string("cloud.concurrent=") + concurrent});
+    runs.push_back(run_scenario(sc));
+  }
+  EXPECT_EQ(runs[0].metrics.camera_frames, 14);  // frames at 33, 67, ..., 467 ms arrive from 67 ms on
+  EXPECT_EQ(runs[0].metrics.camera_frames, runs[1].metrics.camera_frames);
+  ASSERT_EQ(runs[0].trajectory.size(), runs[1].trajectory.size());
+  for (std::size_t i = 0; i < runs[0].trajectory.size(); ++i) {
+    const auto& a = runs[0].trajectory[i];
+    const auto& b = runs[1].trajectory[i];
+    ASSERT_EQ(a.proxy_m, b.proxy_m) << "row " << i;
+    ASSERT_EQ(a.f_device_N, b.f_device_N) << "row " << i;
+    ASSERT_EQ(a.ree_m, b.ree_m) << "row " << i;
+  }
+}
+
 TEST(Loop, PressTaskIdentifiesThePlateAndRendersItsContact) {
   const Scenario sc = load_scenario("config/scenarios/paper001_press_env2.yaml");
   const RunResult r = run_scenario(sc);
