@@ -8,11 +8,11 @@
 #include "app/args.hpp"
 #include "app/command.hpp"
 #include "cloud/pcd_io.hpp"
-#include "core/csv.hpp"
 #include "core/error.hpp"
 #include "core/files.hpp"
 #include "core/json.hpp"
 #include "haptics/engine.hpp"
+#include "sim/tool_path.hpp"
 
 namespace pcavr::app {
 namespace {
@@ -29,33 +29,6 @@ Vec3 parse_vec3(const std::string& text, const std::string& what) {
   }
   if (v.size() != 3) throw InputError(what + ": expected x,y,z in metres, got '" + text + "'");
   return Vec3(v[0], v[1], v[2]);
-}
-
-struct HipPath {
-  std::vector<double> t;
-  std::vector<Vec3> p;
-  Vec3 at(double time) const {
-    if (time <= t.front()) return p.front();
-    if (time >= t.back()) return p.back();
-    const auto it = std::upper_bound(t.begin(), t.end(), time);
-    const std::size_t i = static_cast<std::size_t>(it - t.begin());
-    const double a = (time - t[i - 1]) / (t[i] - t[i - 1]);
-    return (1 - a) * p[i - 1] + a * p[i];
-  }
-};
-
-HipPath load_path(const std::string& file) {
-  const CsvTable table = read_numeric_csv(file, 4);
-  HipPath path;
-  for (std::size_t r = 0; r < table.rows.size(); ++r) {
-    const auto& row = table.rows[r];
-    if (!path.t.empty() && !(row[0] > path.t.back()))
-      throw InputError(file + ": data row " + std::to_string(r + 1) + ": times must increase (t = " + format_double(row[0]) + ")");
-    path.t.push_back(row[0]);
-    path.p.emplace_back(row[1], row[2], row[3]);
-  }
-  if (path.t.empty()) throw InputError(file + ": no path rows (expected t, x, y, z per line)");
-  return path;
 }
 
 std::string fmt(double x) {
@@ -77,7 +50,7 @@ int run_probe(const std::vector<std::string>& argv) {
   const haptics::HapticsSettings settings = haptics::load_haptics_settings(config_file);
   std::size_t dropped = 0;
   const cloud::PointCloud cloud = cloud::read_pcd(cloud_file, &dropped);
-  const HipPath path = load_path(path_file);
+  const sim::ToolPath path = sim::load_tool_path_csv(path_file);  // HIP path, cloud frame
   haptics::ConstraintModel model(settings, config_file);
   std::vector<std::int32_t> target_labels;
   for (const auto& s : args.values("target-label")) {
@@ -96,7 +69,7 @@ int run_probe(const std::vector<std::string>& argv) {
   const double build_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - b0).count();
 
   const double dt = settings.tick_s;
-  const long ticks = static_cast<long>(std::floor((path.t.back() - path.t.front()) / dt + 1e-9)) + 1;
+  const long ticks = static_cast<long>(std::floor((path.t_s.back() - path.t_s.front()) / dt + 1e-9)) + 1;
   if (ticks > 100'000'000) throw InputError(path_file + ": path too long for tick_s = " + format_double(dt));
   haptics::ConstraintState state;
   haptics::TickOutput out;
@@ -110,7 +83,7 @@ int run_probe(const std::vector<std::string>& argv) {
   double max_pen = 0, max_force = 0, jitter_sq = 0;
   Vec3 prev_f = Vec3::Zero();
   for (long k = 0; k < ticks; ++k) {
-    const double t = path.t.front() + k * dt;
+    const double t = path.t_s.front() + k * dt;
     const Vec3 hip = path.at(t);
     const auto t0 = std::chrono::steady_clock::now();
     haptics::tick(model, state, hip, out);

@@ -94,11 +94,13 @@ std::size_t median_filter_5x5x5(const OrganizedCloud& in, OrganizedCloud& out, d
     for (int u = 0; u < W; ++u) zpad[static_cast<std::size_t>(v + 2) * P + u + 2] = in.p_cam_m[static_cast<std::size_t>(v) * W + u].z();
   // Depth window of the 5 bins centred on the point: |z - z_c| <= 2.5 bins.
   const float half = static_cast<float>(2.5 * bin_m);
-  // Rows [v0, v1); every pixel is independent, so the result does not depend on the split.
-  auto rows = [&](int v0, int v1, std::size_t& removed, std::size_t& valid) {
+  // Rows v0, v0 + step, ...; every pixel is independent, so the result does not depend on the
+  // split, and interleaved rows share the work evenly.
+  auto rows = [&](int v0, int step, std::size_t& removed_out, std::size_t& valid_out) {
+    std::size_t removed = 0, valid = 0;  // local: the two threads' counters must not share a cache line
     std::vector<float> zm(static_cast<std::size_t>(W));
     std::vector<std::int32_t> n(static_cast<std::size_t>(W));
-    for (int v = v0; v < v1; ++v) {
+    for (int v = v0; v < H; v += step) {
       kMedianRow(zpad.data() + static_cast<std::size_t>(v + 2) * P + 2, P, W, half, zm.data(), n.data());
       for (int u = 0; u < W; ++u) {
         const std::size_t i = static_cast<std::size_t>(v) * W + u;
@@ -113,15 +115,16 @@ std::size_t median_filter_5x5x5(const OrganizedCloud& in, OrganizedCloud& out, d
         }
       }
     }
+    removed_out = removed;
+    valid_out = valid;
   };
   std::size_t removed[2] = {0, 0}, valid[2] = {0, 0};
-  const int split = H / 2;
   if (threads > 1 && H >= 64) {
-    std::thread worker([&] { rows(split, H, removed[1], valid[1]); });
-    rows(0, split, removed[0], valid[0]);
+    std::thread worker([&] { rows(1, 2, removed[1], valid[1]); });
+    rows(0, 2, removed[0], valid[0]);
     worker.join();
   } else {
-    rows(0, H, removed[0], valid[0]);
+    rows(0, 1, removed[0], valid[0]);
   }
   out.valid = valid[0] + valid[1];
   return removed[0] + removed[1];

@@ -34,8 +34,4 @@ class ScriptedOperator : public Operator {
 // Waypoints at a constant speed: times follow from the distances (the first at t = start_s).
 sim::ToolPath timed_by_speed(const std::vector<Vec3>& points, double speed_m_per_s, double start_s = 0.0);
 
-// Loads a replay file (t, x, y, z; header optional; a trajectory.csv from `pcavr run` works:
-// its t and hip_x/hip_y/hip_z columns are used). Throws InputError naming the file and line.
-sim::ToolPath load_replay_csv(const std::string& path);
-
 }  // namespace pcavr::op

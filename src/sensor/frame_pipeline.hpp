@@ -135,6 +135,12 @@ class FramePipeline {
   // Processes the world's current state (kinematics must be up to date). `rng` drives the
   // noise and, on the first frame, the touch measurement error (the marker is measured once).
   void process(sim::World& world, Rng& rng, FrameResult& out);
+  // Takes over another pipeline's marker touch measurement and camera registration (a second
+  // pipeline of the same camera, e.g. another frame in flight, must not measure them again).
+  void adopt_registration(const FramePipeline& other) {
+    T_base_marker_measured_ = other.T_base_marker_measured_;
+    registration_ = other.registration_;
+  }
 
  private:
   PipelineSettings s_;

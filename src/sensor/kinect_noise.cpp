@@ -143,10 +143,12 @@ NoiseCounts apply_kinect_noise(const cloud::DepthImage& clean, const cloud::Intr
   std::vector<float> ax(static_cast<std::size_t>(W)), by(static_cast<std::size_t>(H));
   for (int u = 0; u < W; ++u) ax[u] = static_cast<float>((u - K.cx_px) / K.fx_px);
   for (int v = 0; v < H; ++v) by[v] = static_cast<float>((v - K.cy_px) / K.fy_px);
-  // Rows [v0, v1) into counts c. Each row has its own generator stream (seed, row), so the
-  // result does not depend on how rows are split between threads.
-  auto rows = [&](int v0, int v1, NoiseCounts& c) {
-  for (int v = v0; v < v1; ++v) {
+  // Rows v0, v0 + step, ... into `total`. Each row has its own generator stream (seed, row), so
+  // the result does not depend on how rows are split between threads; interleaved rows share the
+  // work evenly (the table fills the lower half of the image, the far walls the upper).
+  auto rows = [&](int v0, int step, NoiseCounts& total) {
+  NoiseCounts c;  // counted locally: the two threads' counters must not share a cache line
+  for (int v = v0; v < H; v += step) {
     FastRng g(mix_seed(seed, static_cast<std::uint64_t>(v)));
     for (int u = 0; u < W; ++u) {
       const Draws d = draw(g, table);  // drawn for every pixel so the stream does not depend on content
@@ -211,11 +213,12 @@ NoiseCounts apply_kinect_noise(const cloud::DepthImage& clean, const cloud::Intr
       ++c.valid_out;
     }
   }
+  total = c;
   };
   if (threads > 1 && H >= 64) {
     NoiseCounts c2;
-    std::thread worker([&] { rows(H / 2, H, c2); });
-    rows(0, H / 2, c);
+    std::thread worker([&] { rows(1, 2, c2); });
+    rows(0, 2, c);
     worker.join();
     c.valid_in += c2.valid_in;
     c.out_of_range += c2.out_of_range;
@@ -223,7 +226,7 @@ NoiseCounts apply_kinect_noise(const cloud::DepthImage& clean, const cloud::Intr
     c.grazing_dropouts += c2.grazing_dropouts;
     c.valid_out += c2.valid_out;
   } else {
-    rows(0, H, c);
+    rows(0, 1, c);
   }
   return c;
 }

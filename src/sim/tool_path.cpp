@@ -20,14 +20,20 @@ Vec3 ToolPath::at(double t) const {
 ToolPath load_tool_path_csv(const std::string& path) {
   const CsvTable table = read_numeric_csv(path, 4);
   if (table.rows.empty()) throw InputError(path + ": no waypoints (expected rows of t, x, y, z)");
+  // Columns by name when the header has them (x, y, z or hip_x, hip_y, hip_z, e.g. a run's
+  // trajectory.csv), else the first four.
+  int ct = table.column("t"), cx = table.column("x"), cy = table.column("y"), cz = table.column("z");
+  if (cx < 0 || cy < 0 || cz < 0) cx = table.column("hip_x"), cy = table.column("hip_y"), cz = table.column("hip_z");
+  if (cx < 0 || cy < 0 || cz < 0) ct = 0, cx = 1, cy = 2, cz = 3;
+  if (ct < 0) ct = 0;
   ToolPath p;
   for (std::size_t i = 0; i < table.rows.size(); ++i) {
     const auto& r = table.rows[i];
-    if (!p.t_s.empty() && r[0] <= p.t_s.back())
-      throw InputError(path + ": waypoint " + std::to_string(i + 1) + ": time " + std::to_string(r[0]) +
-                       " s does not increase");
-    p.t_s.push_back(r[0]);
-    p.p_base_m.emplace_back(r[1], r[2], r[3]);
+    const double t = r[static_cast<std::size_t>(ct)];
+    if (!p.t_s.empty() && t <= p.t_s.back())
+      throw InputError(path + ": waypoint " + std::to_string(i + 1) + ": time " + std::to_string(t) + " s does not increase");
+    p.t_s.push_back(t);
+    p.p_base_m.emplace_back(r[static_cast<std::size_t>(cx)], r[static_cast<std::size_t>(cy)], r[static_cast<std::size_t>(cz)]);
   }
   return p;
 }

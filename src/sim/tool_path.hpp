@@ -16,7 +16,9 @@ struct ToolPath {
   double end_s() const { return t_s.empty() ? 0.0 : t_s.back(); }
 };
 
-// Reads `t, x, y, z` rows (header optional); times must increase strictly. Errors name the line.
+// Reads `t, x, y, z` rows (header optional; a header naming t with x, y, z or hip_x, hip_y, hip_z
+// picks those columns, so a run's trajectory.csv replays as it is); times must increase strictly.
+// Errors name the file and the row.
 ToolPath load_tool_path_csv(const std::string& path);
 
 }  // namespace pcavr::sim

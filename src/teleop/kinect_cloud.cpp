@@ -1,59 +1,67 @@
 #include "teleop/kinect_cloud.hpp"
 
-#include <chrono>
 #include <limits>
 
+#include "core/error.hpp"
 #include "sensor/frame_pipeline.hpp"
 
 namespace pcavr::teleop {
 
-namespace {
-
-sensor::PipelineSettings loop_settings(const std::string& yaml) {
-  sensor::PipelineSettings s = sensor::load_pipeline_settings(yaml);
+KinectCloud::KinectCloud(const sim::World& world, const std::string& settings_yaml, std::uint64_t seed, int workers,
+                         bool concurrent)
+    : rng_(make_rng(seed, 0x4b1ec7ull)), concurrent_(concurrent) {
+  sensor::PipelineSettings s = sensor::load_pipeline_settings(settings_yaml);
   s.ground_truth = false;
-  return s;
+  for (int i = 0; i < std::max(1, workers); ++i) {
+    Worker w;
+    w.snapshot = std::make_unique<sim::World>(world.clone());
+    w.pipeline = std::make_unique<sensor::FramePipeline>(*w.snapshot, s);
+    workers_.push_back(std::move(w));
+  }
 }
 
-}  // namespace
-
-KinectCloud::KinectCloud(const sim::World& world, const std::string& settings_yaml, std::uint64_t seed, bool concurrent)
-    : snapshot_(std::make_unique<sim::World>(world.clone())),
-      pipeline_(std::make_unique<sensor::FramePipeline>(*snapshot_, loop_settings(settings_yaml))),
-      rng_(make_rng(seed, 0x4b1ec7ull)),
-      concurrent_(concurrent) {}
-
 KinectCloud::~KinectCloud() {
-  if (pending_.valid()) pending_.wait();
+  for (auto& f : in_flight_)
+    if (f.valid()) f.wait();
 }
 
 void KinectCloud::begin(const sim::World& world, const Vec3& goal) {
-  if (pending_.valid()) pending_.wait();
-  snapshot_->set_state(world.state());  // the same state, kinematics recomputed in the copy
+  if (in_flight_.size() >= workers_.size()) throw RuntimeError("camera: every worker has a frame in flight");
+  Worker& w = workers_[next_];
+  next_ = (next_ + 1) % workers_.size();
+  w.snapshot->set_state(world.state());  // the same state, kinematics recomputed in the copy
+  const std::uint64_t frame_seed = rng_();
   if (concurrent_) {
-    pending_ = std::async(std::launch::async, [this, goal] { return process(goal); });
+    in_flight_.push_back(std::async(std::launch::async, [this, &w, frame_seed, goal] { return process(w, frame_seed, goal); }));
   } else {
     std::promise<Frame> done;
-    done.set_value(process(goal));
-    pending_ = done.get_future();
+    done.set_value(process(w, frame_seed, goal));
+    in_flight_.push_back(done.get_future());
   }
 }
 
 std::string KinectCloud::collect(SceneCloud& out) {
-  Frame f = pending_.get();  // rethrows what the frame threw
+  Frame f = in_flight_.front().get();  // rethrows what the frame threw
+  in_flight_.pop_front();
   out = std::move(f.cloud);
   return f.warning;
 }
 
 std::string KinectCloud::capture(sim::World& world, const Vec3& goal, SceneCloud& out) {
   begin(world, goal);
-  return collect(out);
+  const std::string warning = collect(out);
+  if (!registered_) {
+    // One touch measurement and one registration for the camera, shared by every worker.
+    for (std::size_t i = 1; i < workers_.size(); ++i) workers_[i].pipeline->adopt_registration(*workers_[0].pipeline);
+    registered_ = true;
+  }
+  return warning;
 }
 
-KinectCloud::Frame KinectCloud::process(const Vec3& goal) {
-  const auto t0 = std::chrono::steady_clock::now();
+KinectCloud::Frame KinectCloud::process(Worker& w, std::uint64_t frame_seed, const Vec3& goal) {
   sensor::FrameResult frame;
-  pipeline_->process(*snapshot_, rng_, frame);
+  Rng rng = make_rng(frame_seed);
+  w.pipeline->process(*w.snapshot, rng, frame);
   Frame f;
   f.warning = frame.warning;
   SceneCloud& out = f.cloud;
@@ -70,7 +78,6 @@ KinectCloud::Frame KinectCloud::process(const Vec3& goal) {
     }
   }
   for (std::size_t i = 0; i < out.clusters.size(); ++i) out.clusters[i].is_target = static_cast<int>(i) == best;
-  last_wall_s_ = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return f;
 }
 

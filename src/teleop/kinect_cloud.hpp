@@ -5,13 +5,17 @@
 // cloud. Of the target-coloured clusters, the one nearest the task's goal is the target (the
 // operator designates it); the others are obstacles like any object.
 //
-// Live frames go through begin() / collect(): begin() snapshots the world's state into the
-// camera's own copy of the world and processes it (on a second thread when concurrent, else at
-// once); collect() hands the frame over. The loop delivers a frame one camera period after its
-// capture, so the result does not depend on the thread's timing: concurrent and sequential runs
-// give identical outputs.
+// Live frames go through begin() / collect(): begin() snapshots the world's state into a
+// worker's own copy of the world and processes it (on its own thread when concurrent, else at
+// once); collect() hands over the oldest frame in flight. `workers` frames can be in flight at
+// once, each with its own copy of the world and renderer. Every frame's noise stream is drawn
+// in begin()'s order and the loop delivers each frame a fixed number of camera periods after its
+// capture, so the result does not depend on the threads' timing: concurrent and inline runs give
+// identical outputs.
+#include <deque>
 #include <future>
 #include <memory>
+#include <vector>
 
 #include "core/rng.hpp"
 #include "teleop/scene_cloud.hpp"
@@ -25,32 +29,36 @@ namespace pcavr::teleop {
 class KinectCloud {
  public:
   // The pipeline runs without its per-frame ground-truth checks (the loop uses only the cloud).
-  KinectCloud(const sim::World& world, const std::string& settings_yaml, std::uint64_t seed, bool concurrent = true);
-  ~KinectCloud();  // waits for a frame in progress
-  // Processes the world's current state (kinematics up to date) into `out`, now. Returns the
-  // frame's warning ("" when none).
+  KinectCloud(const sim::World& world, const std::string& settings_yaml, std::uint64_t seed, int workers = 1,
+              bool concurrent = true);
+  ~KinectCloud();  // waits for the frames in flight
+  // Processes the world's current state (kinematics up to date) into `out`, now; the first
+  // capture measures the marker and registers the camera for every worker. Returns the frame's
+  // warning ("" when none).
   std::string capture(sim::World& world, const Vec3& goal_base_m, SceneCloud& out);
-  // Starts a frame of the world's current state (kinematics up to date); at most one at a time.
+  // Starts a frame of the world's current state (kinematics up to date); at most `workers` in flight.
   void begin(const sim::World& world, const Vec3& goal_base_m);
-  bool pending() const { return pending_.valid(); }
-  // Waits for the frame begun last and moves it into `out`; returns its warning.
+  std::size_t in_flight() const { return in_flight_.size(); }
+  // Waits for the oldest frame in flight and moves it into `out`; returns its warning.
   std::string collect(SceneCloud& out);
-  // Wall time of the last frame's processing (s).
-  double last_frame_wall_s() const { return last_wall_s_; }
 
  private:
   struct Frame {
     SceneCloud cloud;
     std::string warning;
   };
-  Frame process(const Vec3& goal_base_m);
+  struct Worker {
+    std::unique_ptr<sim::World> snapshot;  // the worker's copy of the world
+    std::unique_ptr<sensor::FramePipeline> pipeline;
+  };
+  Frame process(Worker& w, std::uint64_t frame_seed, const Vec3& goal_base_m);
 
-  std::unique_ptr<sim::World> snapshot_;  // the camera's copy of the world
-  std::unique_ptr<sensor::FramePipeline> pipeline_;
-  Rng rng_;
+  std::vector<Worker> workers_;
+  Rng rng_;  // draws one seed per frame, in capture order
   bool concurrent_;
-  std::future<Frame> pending_;
-  double last_wall_s_ = 0;
+  std::size_t next_ = 0;                 // worker of the next begin()
+  std::deque<std::future<Frame>> in_flight_;
+  bool registered_ = false;
 };
 
 }  // namespace pcavr::teleop

@@ -63,7 +63,7 @@ std::unique_ptr<op::Operator> make_operator(const Scenario& sc, const op::Master
     return std::make_unique<op::ScriptedOperator>(std::move(path), frame, map);
   }
   if (o.kind == "replay")
-    return std::make_unique<op::ScriptedOperator>(op::load_replay_csv(resolve_data_path(o.path_file).string()), frame, map,
+    return std::make_unique<op::ScriptedOperator>(sim::load_tool_path_csv(resolve_data_path(o.path_file).string()), frame, map,
                                                   "replay");
   // The operator looks at the scene along the camera's line of sight (MuJoCo cameras look down -z).
   Vec3 view(0, 1, -0.5);
@@ -133,7 +133,7 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
   SceneCloud cloud_now;
   if (kinect) {
     camera = std::make_unique<KinectCloud>(world, resolve_data_path(sc.cloud.kinect_config).string(),
-                                           static_cast<std::uint64_t>(sc.seed), sc.cloud.concurrent);
+                                           static_cast<std::uint64_t>(sc.seed), sc.cloud.latency_frames, sc.cloud.concurrent);
     mj_forward(world.model(), world.data());  // kinematics of the start state for the render
     const std::string warning = camera->capture(world, res.goal_m, cloud_now);
     if (!warning.empty()) std::fprintf(stderr, "pcavr: camera: %s\n", warning.c_str());
@@ -178,7 +178,7 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
   const int target_body = world.body_id(sc.task.target);
   PathFollower follower(res.start_m, arm.controller.max_tool_speed_m_per_s, sc.slave_max_lag_m);
   Vec3 v_ff = Vec3::Zero(), slave_cmd = res.start_m;
-  bool press_contact_prev = false;
+  Vec3 prev_slave_target = res.start_m;  // what the controller was given last tick
   const auto wall0 = std::chrono::steady_clock::now();
   long k = 0;
   for (; k < n; ++k) {
@@ -193,8 +193,9 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
     if (a.position_driven) op::drive_device(dev, ds, a.p_device_m, f_cmd_device, dt);
     else op::step_device(dev, ds, a.f_hand_device_N, f_cmd_device, dt, a.hand_mass_kg);
 
-    map.set_clutch(a.clutch, op::measured_position(dev, ds));  // re-indexes on release
-    const Vec3 hip = map.robot_position_m(op::measured_position(dev, ds));
+    const Vec3 p_encoder_m = op::measured_position(dev, ds);  // device frame, encoder resolution
+    map.set_clutch(a.clutch, p_encoder_m);  // re-indexes on release
+    const Vec3 hip = map.robot_position_m(p_encoder_m);
     if (env2) {
       haptics::tick(model, cstate, hip, out);
     } else {
@@ -206,21 +207,22 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
     world.begin_step();
     const Vec3 ree = world.tcp_position_m();
     if (frame_every > 0 && k > 0 && k % frame_every == 0) {
-      // Camera tick: the frame captured one period ago arrives (its processing ran meanwhile,
-      // on the camera's thread), and the next one is captured.
-      if (camera->pending()) {
-        camera->collect(cloud_now);
+      // Camera tick: the frame captured latency_frames periods ago arrives (its processing ran
+      // meanwhile, on its worker's thread), and the next one is captured -- first, so that the
+      // index rebuild overlaps it.
+      const bool arrived = camera->in_flight() >= static_cast<std::size_t>(sc.cloud.latency_frames);
+      if (arrived) camera->collect(cloud_now);
+      camera->begin(world, res.goal_m);
+      if (arrived) {
         model.update_cloud(cloud_now.cloud, cloud_now.clusters);
         ++res.metrics.camera_frames;
       }
-      camera->begin(world, res.goal_m);
     }
     if (video && k % video_every == 0) video->frame(world, cloud_now.cloud, hip, proxy, out.f_device_N, t);
     bool pressing = false;
     if (press) {
       const PressTick pt = press->step(world, hip);
       pressing = pt.in_contact;
-      press_contact_prev = pt.in_contact || press->onset_s() >= 0;
       if (pressing) {
         out.f_device_N = pt.f_device_base_N;  // rendered contact replaces the virtual fixtures
         out.f_regional_N = out.f_attractive_N = out.f_repulsive_N = Vec3::Zero();
@@ -233,11 +235,13 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
     // In a press contact the route is the HIP's depth, which moves in encoder steps (0.055 mm x
     // K): a step commanded to a stiff arm against a stiff contact makes the tool hammer the
     // plate, so the slave takes it through a 30 ms low-pass there (no obstacle corners to cut).
-    slave_cmd = (press && press_contact_prev) ? Vec3(slave_cmd + std::min(1.0, dt / 0.03) * (proxy - slave_cmd)) : proxy;
+    const bool after_onset = press && press->onset_s() >= 0;
+    slave_cmd = after_onset ? Vec3(slave_cmd + std::min(1.0, dt / 0.03) * (proxy - slave_cmd)) : proxy;
     follower.push(slave_cmd);
     Vec3 v_follow;
     // The lag is judged on the controller's reference, which is what joint limits slow down.
-    ctl.set_target(follower.advance(ctl.reference_tcp_m(), dt, &v_follow), q_tool);
+    const Vec3 slave_target = follower.advance(ctl.reference_tcp_m(), dt, &v_follow);
+    ctl.set_target(slave_target, q_tool);
     // The route moves in encoder steps (0.055 mm x K at the stylus): low-pass the velocity
     // feed-forward (10 ms) so a step does not become a velocity spike the arm hammers with.
     v_ff += std::min(1.0, dt / 0.01) * (v_follow - v_ff);
@@ -253,7 +257,10 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
     virt.update(t, (proxy - res.goal_m).norm());
     auto& mt = res.metrics;
     mt.path_length_m += (ree - prev_ree).norm();
-    mt.max_tracking_error_m = std::max(mt.max_tracking_error_m, (ree - proxy).norm());
+    // ree was read before this tick's step: it answers the target given last tick.
+    mt.max_tracking_error_m = std::max(mt.max_tracking_error_m, (ree - prev_slave_target).norm());
+    mt.max_slave_lag_m = std::max(mt.max_slave_lag_m, (ree - proxy).norm());
+    prev_slave_target = slave_target;
     prev_ree = ree;
     mt.max_force_N = std::max(mt.max_force_N, out.f_device_N.norm());
     const Vec3 guidance = out.f_device_N - out.f_regional_N;

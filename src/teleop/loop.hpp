@@ -32,7 +32,8 @@ struct RunMetrics {
   int link_collisions = 0;          // collision events of the other arm links (wrist, sensor, ...)
   double max_force_N = 0;           // largest device force commanded
   double path_length_m = 0;         // slave tool centre
-  double max_tracking_error_m = 0;  // slave tool centre to the proxy it follows
+  double max_tracking_error_m = 0;  // slave tool centre to the target the path follower gave the arm
+  double max_slave_lag_m = 0;       // slave tool centre to the newest proxy (the route it still has to go)
   double guidance_jitter_N = 0;     // rms per-tick change of the rendered guidance force
   long missed_deadlines = 0;        // --realtime: ticks that finished after their wall-clock deadline
   double duration_s = 0;            // simulated time run
@@ -41,7 +42,7 @@ struct RunMetrics {
   double hand_effort_Ns = 0;        // simulated operator: integral of |hand force|
   double final_distance_m = 0;      // slave tool centre to the goal at the end
   std::size_t cloud_points = 0;
-  long camera_frames = 0;           // live Kinect frames delivered after the first (each one camera period after its capture)
+  long camera_frames = 0;           // live Kinect frames delivered after the first (each latency_frames periods after its capture)
   // Press tasks: contact onset from the force, rendered vs true contact force (contact units),
   // affRLS's stiffness at the end against the plate's.
   double contact_onset_s = -1;

@@ -58,6 +58,7 @@ std::map<std::string, double> metric_values(const RunMetrics& m) {
           {"max_force_N", m.max_force_N},
           {"path_length_m", m.path_length_m},
           {"max_tracking_error_m", m.max_tracking_error_m},
+          {"max_slave_lag_m", m.max_slave_lag_m},
           {"guidance_jitter_N", m.guidance_jitter_N},
           {"missed_deadlines", static_cast<double>(m.missed_deadlines)},
           {"final_distance_m", m.final_distance_m},
@@ -89,6 +90,7 @@ Json metrics_json(const Scenario& sc, const RunResult& r) {
   j["max_force_N"] = m.max_force_N;
   j["path_length_m"] = m.path_length_m;
   j["max_tracking_error_m"] = m.max_tracking_error_m;
+  j["max_slave_lag_m"] = m.max_slave_lag_m;
   j["guidance_jitter_N"] = m.guidance_jitter_N;
   j["missed_deadlines"] = m.missed_deadlines;
   j["final_distance_m"] = m.final_distance_m;

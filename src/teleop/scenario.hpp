@@ -62,7 +62,8 @@ struct CloudSourceSettings {
   std::string source = "scene";   // scene: exact surfaces sampled from MuJoCo; kinect: rendered
   double rate_hz = 30.0;          // kinect: camera and cloud update rate
   bool static_cloud = true;       // kinect: capture once at the start (the papers' static cloud)
-  bool concurrent = true;         // kinect, live: process frames on a second thread (same outputs)
+  bool concurrent = true;         // kinect, live: process frames on their own threads (same outputs)
+  int latency_frames = 2;         // kinect, live: a frame reaches the constraints this many periods after capture
   std::string kinect_config = "config/sensor/kinect_v1.yaml";  // kinect: camera, noise, pipeline
   SceneCloudSettings scene;
 
@@ -72,7 +73,9 @@ struct CloudSourceSettings {
     v("source", source, "cloud source", config::Choices{{"scene", "kinect"}});
     v("rate_hz", rate_hz, "camera update rate (Hz)", Range{0.1, 120.0});
     v("static_cloud", static_cloud, "capture the cloud once at the start");
-    v("concurrent", concurrent, "live camera frames on a second thread (identical outputs)");
+    v("concurrent", concurrent, "live camera frames on their own threads (identical outputs)");
+    v("latency_frames", latency_frames, "camera periods from a frame's capture to its use (frames in flight)",
+      config::Range{1, 4});
     v("kinect_config", kinect_config, "synthetic Kinect pipeline settings");
     v("scene", scene, "scene-sampled cloud");
   }

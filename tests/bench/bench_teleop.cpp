@@ -13,9 +13,10 @@ namespace {
 
 using namespace pcavr;
 
-void BM_ClosedLoop(benchmark::State& state, const char* scenario, bool live_camera) {
+void BM_ClosedLoop(benchmark::State& state, const char* scenario, bool live_camera, bool concurrent = true) {
   std::vector<std::string> set{"duration_s=5", "stop_when_done=false"};
   if (live_camera) set.insert(set.end(), {"cloud.source=kinect", "cloud.static_cloud=false", "cloud.rate_hz=30"});
+  if (!concurrent) set.push_back("cloud.concurrent=false");
   const teleop::Scenario sc = teleop::load_scenario(resolve_data_path(scenario).string(), set);
   double simulated = 0;
   for (auto _ : state) {
@@ -27,14 +28,17 @@ void BM_ClosedLoop(benchmark::State& state, const char* scenario, bool live_came
   }
   state.counters["x_realtime"] = benchmark::Counter(simulated, benchmark::Counter::kIsRate);
 }
+// Each run is one repetition; the median of 3 is reported (x_realtime_median).
 BENCHMARK_CAPTURE(BM_ClosedLoop, T2_env2_laff_scene_cloud, "config/scenarios/paper000_T2_env2.yaml", false)
-    ->Unit(benchmark::kMillisecond)->Iterations(3)->UseRealTime();
+    ->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(3)->UseRealTime();
 BENCHMARK_CAPTURE(BM_ClosedLoop, T2_env1_scene_cloud, "config/scenarios/paper000_T2_env1.yaml", false)
-    ->Unit(benchmark::kMillisecond)->Iterations(3)->UseRealTime();
-// With the synthetic Kinect at 30 Hz: render, noise, registration, filters, segmentation and a
-// new index for every frame (issue: >= 1x real time).
+    ->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(3)->UseRealTime();
+// With the synthetic Kinect at 30 Hz: render, noise, filters, segmentation, self-filter and a new
+// index for every frame (issue: >= 1x real time); frames on the camera's thread, and inline.
 BENCHMARK_CAPTURE(BM_ClosedLoop, T2_env2_laff_kinect_30Hz, "config/scenarios/paper000_T2_env2.yaml", true)
-    ->Unit(benchmark::kMillisecond)->Iterations(2)->UseRealTime();
+    ->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(3)->UseRealTime();
+BENCHMARK_CAPTURE(BM_ClosedLoop, T2_env2_laff_kinect_30Hz_inline, "config/scenarios/paper000_T2_env2.yaml", true, false)
+    ->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(3)->UseRealTime();
 
 }  // namespace
 

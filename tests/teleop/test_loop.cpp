@@ -1,5 +1,11 @@
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
+#include <fstream>
+
+#include <filesystem>
+
 #include "teleop/loop.hpp"
 #include "teleop/outputs.hpp"
 #include "teleop/scenario.hpp"
@@ -85,25 +91,52 @@ TEST(Loop, SyntheticKinectCloudDrivesTheConstraints) {
   }
 }
 
-TEST(Loop, LiveCameraOnASecondThreadGivesTheSameRunAsInline) {
-  // Frames are delivered one camera period after capture, whatever the thread's timing.
-  std::vector<RunResult> runs;
-  for (const char* concurrent : {"true", "false"}) {
-    const Scenario sc = load_scenario("config/scenarios/paper000_T2_env2.yaml",
-                                      {"cloud.source=kinect", "cloud.static_cloud=false", "duration_s=0.5", "stop_when_done=false",
-                                       std::string("cloud.concurrent=") + concurrent});
-    runs.push_back(run_scenario(sc));
+TEST(Loop, LiveCameraOnItsOwnThreadsGivesTheSameRunAsInline) {
+  // Frames are delivered latency_frames camera periods after capture, whatever the threads' timing.
+  for (const int latency : {1, 2}) {
+    std::vector<RunResult> runs;
+    for (const char* concurrent : {"true", "false"}) {
+      const Scenario sc = load_scenario("config/scenarios/paper000_T2_env2.yaml",
+                                        {"cloud.source=kinect", "cloud.static_cloud=false", "duration_s=0.5", "stop_when_done=false",
+                                         std::string("cloud.concurrent=") + concurrent, "cloud.latency_frames=" + std::to_string(latency)});
+      runs.push_back(run_scenario(sc));
+    }
+    // Frames captured at 33, 66, ..., 495 ms; the first arrives latency periods after its capture.
+    EXPECT_EQ(runs[0].metrics.camera_frames, 15 - latency) << latency;
+    EXPECT_EQ(runs[0].metrics.camera_frames, runs[1].metrics.camera_frames);
+    ASSERT_EQ(runs[0].trajectory.size(), runs[1].trajectory.size());
+    for (std::size_t i = 0; i < runs[0].trajectory.size(); ++i) {
+      const auto& a = runs[0].trajectory[i];
+      const auto& b = runs[1].trajectory[i];
+      ASSERT_EQ(a.proxy_m, b.proxy_m) << "latency " << latency << " row " << i;
+      ASSERT_EQ(a.f_device_N, b.f_device_N) << "latency " << latency << " row " << i;
+      ASSERT_EQ(a.ree_m, b.ree_m) << "latency " << latency << " row " << i;
+    }
   }
-  EXPECT_EQ(runs[0].metrics.camera_frames, 14);  // frames at 33, 67, ..., 467 ms arrive from 67 ms on
-  EXPECT_EQ(runs[0].metrics.camera_frames, runs[1].metrics.camera_frames);
-  ASSERT_EQ(runs[0].trajectory.size(), runs[1].trajectory.size());
-  for (std::size_t i = 0; i < runs[0].trajectory.size(); ++i) {
-    const auto& a = runs[0].trajectory[i];
-    const auto& b = runs[1].trajectory[i];
-    ASSERT_EQ(a.proxy_m, b.proxy_m) << "row " << i;
-    ASSERT_EQ(a.f_device_N, b.f_device_N) << "row " << i;
-    ASSERT_EQ(a.ree_m, b.ree_m) << "row " << i;
+}
+
+TEST(Loop, ARecordedHipPathReplaysAsTheSameRoute) {
+  // Record once (a simulated operator in Environment II), replay the trajectory.csv HIP columns
+  // as the operator: the replay gives the recording's HIP tick by tick, and so its route.
+  const RunResult rec = run_scenario(load_scenario("config/scenarios/paper000_T1_env2.yaml", {"duration_s=2.0", "stop_when_done=false"}));
+  const std::filesystem::path csv = std::filesystem::temp_directory_path() / "pcavr_replay_test.csv";
+  {
+    std::ofstream f(csv);
+    f << "t,hip_x,hip_y,hip_z,ignored\n";
+    f.precision(17);
+    for (const auto& r : rec.trajectory) f << r.t_s << ',' << r.hip_m.x() << ',' << r.hip_m.y() << ',' << r.hip_m.z() << ",0\n";
   }
+  const RunResult rep = run_scenario(load_scenario(
+      "config/scenarios/paper000_T1_env2.yaml",
+      {"duration_s=2.0", "stop_when_done=false", "operator.kind=replay", "operator.frame=world", "operator.path_file=" + csv.string()}));
+  std::filesystem::remove(csv);
+  ASSERT_EQ(rep.trajectory.size(), rec.trajectory.size());
+  double worst = 0;
+  for (std::size_t i = 0; i < rep.trajectory.size(); ++i) worst = std::max(worst, (rep.trajectory[i].hip_m - rec.trajectory[i].hip_m).norm());
+  std::printf("replayed HIP vs recording: worst %.6f mm\n", worst * 1e3);
+  EXPECT_LT(worst, 1e-6);  // the same encoder readings, so the same HIP
+  EXPECT_EQ(rep.metrics.collisions, rec.metrics.collisions);
+  EXPECT_NEAR(rep.metrics.path_length_m, rec.metrics.path_length_m, 0.01 * rec.metrics.path_length_m);
 }
 
 TEST(Loop, PressTaskIdentifiesThePlateAndRendersItsContact) {
