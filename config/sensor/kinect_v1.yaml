@@ -23,7 +23,7 @@ workspace_min_base_m: [-0.6, -0.7, -0.4]   # the papers' workspace (pass-through
 workspace_max_base_m: [0.4, 0.4, 0.2]
 median_bin_m: 0.01        # 5x5x5 median: 5x5 px by 5 depth bins of 1 cm
 median_min_support: 5
-threads: 1                # noise model and median threads (same result): 1 is faster on 2 cores (28.9 vs 36.8 ms a frame)
+threads: 1                # noise model and median threads (same result); the loop keeps two frames in flight instead
 ground_truth: true        # check every frame against MuJoCo (the closed loop turns this off)
 self_filter: model        # model (link geometry + margin) | ids (exact, simulation) | none
 self_filter_margin_m: 0.02

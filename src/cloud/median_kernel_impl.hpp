@@ -13,21 +13,7 @@
 
 namespace pcavr::cloud::PCAVR_KERNEL_NS {
 
-#if defined(__AVX512F__)
-constexpr int kW = 16;
-#elif defined(__AVX__)
-constexpr int kW = 8;
-#else
-constexpr int kW = 4;
-#endif
-using V = float __attribute__((vector_size(4 * kW)));
-using M = std::int32_t __attribute__((vector_size(4 * kW)));
-
-[[gnu::always_inline]] inline V load(const float* p) {
-  V v;
-  std::memcpy(&v, p, sizeof v);
-  return v;
-}
+#include "core/simd_lanes_impl.hpp"
 
 // Lane-wise min / max; no NaN reaches them.
 [[gnu::always_inline]] inline V vmin(V a, V b) { return a < b ? a : b; }
@@ -66,7 +52,7 @@ void median_row(const float* c, int P, int W, float half, float* median, std::in
   const V inf = V{} + std::numeric_limits<float>::infinity(), h = V{} + half;
   for (int u = 0; u < W; u += kW) {
     const float* p = c + u;
-    const V zc = load(p);
+    const V zc = load<V>(p);
     const M valid_centre = zc == zc;
     const int lanes = W - u < kW ? W - u : kW;
     bool any = false;
@@ -79,7 +65,7 @@ void median_row(const float* c, int P, int W, float half, float* median, std::in
     M n{};
     for (int dv = -2; dv <= 2; ++dv)
       for (int du = -2; du <= 2; ++du) {
-        const V d = load(p + dv * P + du) - zc;
+        const V d = load<V>(p + dv * P + du) - zc;
         n -= (d <= h) & (d >= -h);  // NaN compares false: holes are skipped
       }
     // Pass 2: the depths, the others as -inf (the first (25 - n) / 2 of them) or +inf.
@@ -88,7 +74,7 @@ void median_row(const float* c, int P, int W, float half, float* median, std::in
     V z[25];
     for (int dv = -2, k = 0; dv <= 2; ++dv)
       for (int du = -2; du <= 2; ++du, ++k) {
-        const V v = load(p + dv * P + du);
+        const V v = load<V>(p + dv * P + du);
         const V d = v - zc;
         const M in = (d <= h) & (d >= -h);
         const M use_neg = ~in & (neg < neg_wanted);

@@ -1,5 +1,7 @@
 #include "haptics/device.hpp"
 
+#include "core/thermal_limit.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -22,9 +24,8 @@ Vec3 device_output(const DeviceSettings& s, DeviceState& st, const Vec3& f_regio
   }
   st.guidance_N = s.smoothing ? smooth_step(st.guidance_N, g, s.guidance_time_constant_s, s.guidance_rate_limit_N_per_s, dt_s) : g;
   Vec3 f = r + st.guidance_N;
-  // Continuous limit: when the running mean of |F| exceeds the continuous rating, the output is
-  // held to the continuous rating until the mean recovers; otherwise the peak rating applies.
-  const double limit = st.mean_force_N > s.continuous_force_N ? s.continuous_force_N : s.peak_force_N;
+  // Peak and, on average, continuous rating (a limit that moves with the thermal state).
+  const double limit = thermal_force_limit_N(s.peak_force_N, s.continuous_force_N, st.mean_force_N);
   if (f.norm() > limit) ++st.clamped;
   f = clamp_norm(f, limit);
   const double a = 1.0 - std::exp(-dt_s / std::max(1e-6, s.continuous_time_constant_s));

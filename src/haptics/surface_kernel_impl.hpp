@@ -19,30 +19,9 @@
 
 namespace pcavr::haptics::PCAVR_KERNEL_NS {
 
-#if defined(__AVX512F__)
-constexpr int kW = 16;
-#elif defined(__AVX__)
-constexpr int kW = 8;
-#else
-constexpr int kW = 4;
-#endif
+#include "core/simd_lanes_impl.hpp"
 constexpr int kL = detail::kSurfaceLanes;
-using V = float __attribute__((vector_size(4 * kW)));
-using M = std::int32_t __attribute__((vector_size(4 * kW)));
 using D = double __attribute__((vector_size(4 * kW)));  // half a V's lanes, in double
-
-[[gnu::always_inline]] inline V splat(float x) { return V{} + x; }
-
-template <class T>
-[[gnu::always_inline]] inline T load(const void* p) {
-  T v;
-  std::memcpy(&v, p, sizeof v);
-  return v;
-}
-template <class T>
-[[gnu::always_inline]] inline void store(void* p, const T& v) {
-  std::memcpy(p, &v, sizeof v);
-}
 
 // Correctly rounded square root of every lane (the hardware instruction of each level).
 [[gnu::always_inline]] inline V vsqrt(V x) {

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/error.hpp"
+#include "core/thermal_limit.hpp"
 
 namespace pcavr::op {
 
@@ -24,11 +25,9 @@ DeviceSpec device_preset(const std::string& name) {
 
 Vec3 renderable_force(const DeviceSpec& spec, DeviceState& s, const Vec3& f_cmd, double dt) {
   Vec3 f = f_cmd.allFinite() ? f_cmd : Vec3::Zero();
-  // Sustained output above the continuous rating heats the motors: once the running RMS reaches
-  // it, the device renders no more than the continuous force.
-  const double limit = (s.mean_sq_force_N2 >= spec.continuous_force_N * spec.continuous_force_N)
-                           ? spec.continuous_force_N
-                           : spec.peak_force_N;
+  // Sustained output above the continuous rating heats the motors: as the running RMS nears it,
+  // the device renders less, down to the continuous force.
+  const double limit = thermal_force_limit_N(spec.peak_force_N, spec.continuous_force_N, std::sqrt(s.mean_sq_force_N2));
   const double n = f.norm();
   if (n > limit) {
     f *= limit / n;

@@ -263,7 +263,9 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
     prev_slave_target = slave_target;
     prev_ree = ree;
     mt.max_force_N = std::max(mt.max_force_N, out.f_device_N.norm());
-    const Vec3 guidance = out.f_device_N - out.f_regional_N;
+    // The guidance force the device stage rendered (smoothed, before the clamp): the total minus
+    // the regional force would charge the clamp's share of a hard contact to the guidance.
+    const Vec3 guidance = env2 ? cstate.device.guidance_N : Vec3::Zero();
     if (k > 0 && !pressing) jitter_sq += (guidance - prev_guidance).squaredNorm();  // guidance only
     prev_guidance = guidance;
     if (opt.record) {

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <cmath>
 
 #include "haptics/device.hpp"
@@ -23,8 +25,14 @@ TEST(Device, SustainedForceFallsBackToTheContinuousRating) {
   Vec3 f;
   for (int k = 0; k < 300; ++k) f = device_output(s, st, Vec3(0, 0, 2.0), Vec3::Zero(), 0.001);
   EXPECT_NEAR(f.z(), 2.0, 1e-12);  // 0.3 s at 2 N: running mean 2(1 - e^-0.3) = 0.52 N < 0.88 N
-  for (int k = 0; k < 2000; ++k) f = device_output(s, st, Vec3(0, 0, 2.0), Vec3::Zero(), 0.001);
-  EXPECT_NEAR(f.z(), 0.88, 1e-12);
+  double max_step = 0;
+  for (int k = 0; k < 5000; ++k) {
+    const Vec3 prev = f;
+    f = device_output(s, st, Vec3(0, 0, 2.0), Vec3::Zero(), 0.001);
+    max_step = std::max(max_step, (f - prev).norm());
+  }
+  EXPECT_NEAR(f.z(), 0.88, 0.005);  // settled at the continuous rating
+  EXPECT_LT(max_step, 0.02);         // and got there without a jump: the limit follows the thermal state
   for (int k = 0; k < 3000; ++k) f = device_output(s, st, Vec3(0, 0, 0.5), Vec3::Zero(), 0.001);
   for (int k = 0; k < 10; ++k) f = device_output(s, st, Vec3(0, 0, 2.0), Vec3::Zero(), 0.001);
   EXPECT_NEAR(f.z(), 2.0, 1e-12);  // recovered: peak available again

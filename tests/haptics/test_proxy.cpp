@@ -111,7 +111,10 @@ TEST(Proxy, PressingOnAPlaneHoldsTheProxyAtTheOffsetAndPushesBack) {
   EXPECT_TRUE(out.in_contact);
   // eq. (17): K (proxy - HIP), the HIP 21 mm below the proxy
   EXPECT_NEAR(out.f_regional_N.z(), s.regional.stiffness_N_per_m * (out.proxy_m.z() + 0.01), 0.05);
-  EXPECT_NEAR(out.f_device_N.norm(), s.device.continuous_force_N, 1e-6);  // held long: continuous limit
+  // Held 0.44 s above the peak: the thermal limit has come down from the peak most of the way to
+  // the continuous rating (core/thermal_limit.hpp), never below it.
+  EXPECT_GE(out.f_device_N.norm(), s.device.continuous_force_N - 1e-9);
+  EXPECT_LT(out.f_device_N.norm(), s.device.continuous_force_N + 0.25);
 }
 
 TEST(Proxy, AFastHipDoesNotTunnelThroughAThinWall) {

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <cmath>
 
 #include "core/error.hpp"
@@ -20,9 +22,14 @@ TEST(Device, CommandsAbovePeakAreClampedToPeakKeepingDirection) {
 TEST(Device, SustainedForceFallsBackToTheContinuousLimit) {
   const DeviceSpec spec = device_preset("geomagic_touch");
   DeviceState s;
-  double last = 0;
-  for (int i = 0; i < 20000; ++i) last = renderable_force(spec, s, Vec3(0, 3.0, 0), 0.001).norm();
-  EXPECT_NEAR(last, 0.88, 1e-9);
+  double last = 3.0, max_step = 0;
+  for (int i = 0; i < 20000; ++i) {
+    const double f = renderable_force(spec, s, Vec3(0, 3.0, 0), 0.001).norm();
+    max_step = std::max(max_step, std::abs(f - last));
+    last = f;
+  }
+  EXPECT_NEAR(last, 0.88, 0.005);
+  EXPECT_LT(max_step, 0.02);  // no switching between the ratings
   EXPECT_LE(std::sqrt(s.mean_sq_force_N2), 0.88 * 1.05);
 }
 
