@@ -1,5 +1,5 @@
 # Constraint engine with paper 001's robot-centred potential force field as the guidance
-# constraint (three concentric shells of R_l/3 around the REE, see README.haptics.md); everything
+# constraint (three concentric shells of R_l/3 around the REE, see README.md ("Haptic constraints")); everything
 # else as config/haptics.yaml.
 tick_s: 0.001
 regional:

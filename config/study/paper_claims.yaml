@@ -3,7 +3,7 @@
 #
 #   pcavr check --study runs/paper --expect config/study/paper_claims.yaml
 #
-# With the simulated operators of this testbed they do not all hold (see README.study.md): the
+# With the simulated operators of this testbed they do not all hold (see README.md ("User studies")): the
 # simulated unassisted operator is far faster than the papers' subjects, so there is less time
 # for the constraints to save.
 expect:
