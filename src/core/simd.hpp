@@ -3,6 +3,8 @@
 // haptics module's implicit-surface kernel, the cloud module's 5x5x5 median). Kernels built for
 // different levels must give the same bits; the level only changes the speed.
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace pcavr {
 
@@ -16,17 +18,25 @@ inline SimdLevel cpu_simd_level() {
   return SimdLevel::kBaseline;
 }
 
-// Of the builds given (nullptr: not built for this target), the fastest this CPU runs.
-template <class Fn>
-Fn pick_kernel(Fn baseline, Fn avx2, Fn avx512) {
-  const SimdLevel level = cpu_simd_level();
-  if (level == SimdLevel::kAvx512 && avx512) return avx512;
-  if (level >= SimdLevel::kAvx2 && avx2) return avx2;
-  return baseline;
-}
-
 inline std::string simd_level_name(SimdLevel l) {
   return l == SimdLevel::kAvx512 ? "avx512" : l == SimdLevel::kAvx2 ? "avx2" : "baseline";
+}
+
+// Of the builds given (nullptr: not built for this target), those this CPU runs, slowest first
+// (for tests and benchmarks that compare them).
+template <class Fn>
+std::vector<std::pair<SimdLevel, Fn>> runnable_kernels(Fn baseline, Fn avx2, Fn avx512) {
+  const SimdLevel level = cpu_simd_level();
+  std::vector<std::pair<SimdLevel, Fn>> out{{SimdLevel::kBaseline, baseline}};
+  if (avx2 && level >= SimdLevel::kAvx2) out.emplace_back(SimdLevel::kAvx2, avx2);
+  if (avx512 && level >= SimdLevel::kAvx512) out.emplace_back(SimdLevel::kAvx512, avx512);
+  return out;
+}
+
+// The fastest of them.
+template <class Fn>
+Fn pick_kernel(Fn baseline, Fn avx2, Fn avx512) {
+  return runnable_kernels(baseline, avx2, avx512).back().second;
 }
 
 }  // namespace pcavr

@@ -17,9 +17,9 @@ using cloud::SpatialIndex;
 namespace {
 
 constexpr double kEps_m = 1e-6;  // proxy stops this far short of a contact
-constexpr double kSmoothNormalCos = 0.9;
-// Guidance sums in float per run: its force moves ~0.04 uN per nm (see SumPrecision).
-constexpr SumPrecision kGuidance = SumPrecision::kFast;  // implicit vs exact contact normal within ~25 deg
+constexpr double kSmoothNormalCos = 0.9;  // implicit vs exact contact normal within ~25 deg
+// Guidance sums in float lanes: its force moves ~0.04 uN per nm (see SumPrecision).
+constexpr SumPrecision kGuidance = SumPrecision::kFast;
 
 Eigen::Vector3f to_f(const Vec3& v) { return v.cast<float>(); }
 

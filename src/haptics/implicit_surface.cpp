@@ -11,15 +11,13 @@ namespace pcavr::haptics {
 
 namespace {
 
-// The fastest kernel build this CPU runs (all give the same bits).
-const detail::AccumulateFn kKernel =
-    pick_kernel(detail::accumulate_baseline(), detail::accumulate_avx2(), detail::accumulate_avx512());
+// The fastest kernel build this CPU runs (all give the same bits), and its level.
+const auto kBuild = runnable_kernels(detail::accumulate_baseline(), detail::accumulate_avx2(), detail::accumulate_avx512()).back();
+const detail::AccumulateFn kKernel = kBuild.second;
 
 }  // namespace
 
-std::string surface_kernel_name() {
-  return kKernel == detail::accumulate_avx512() ? "avx512" : kKernel == detail::accumulate_avx2() ? "avx2" : "baseline";
-}
+std::string surface_kernel_name() { return simd_level_name(kBuild.first); }
 
 SurfaceSums& SurfaceSums::operator+=(const SurfaceSums& o) {
   w += o.w;

@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "core/simd.hpp"
 #include "haptics/engine.hpp"
 #include "haptics/procedural_cloud.hpp"
 #include "haptics/surface_kernel.hpp"
@@ -138,17 +139,13 @@ void BM_SurfaceKernel(benchmark::State& state, haptics::detail::AccumulateFn ker
 }
 
 void register_all() {
-  const std::pair<const char*, haptics::detail::AccumulateFn> kernels[] = {
-      {"baseline", haptics::detail::accumulate_baseline()},
-      {"avx2", __builtin_cpu_supports("avx2") ? haptics::detail::accumulate_avx2() : nullptr},
-      {"avx512", __builtin_cpu_supports("avx512f") ? haptics::detail::accumulate_avx512() : nullptr}};
-  for (const auto& [name, fn] : kernels)
+  for (const auto& [level, fn] : runnable_kernels(haptics::detail::accumulate_baseline(), haptics::detail::accumulate_avx2(),
+                                                  haptics::detail::accumulate_avx512()))
     for (const bool precise : {true, false})
-      if (fn)
-        benchmark::RegisterBenchmark((std::string("BM_SurfaceKernel/") + name + (precise ? "/exact" : "/fast")).c_str(), BM_SurfaceKernel, fn,
-                                     precise)
-            ->Arg(16)
-            ->Arg(1024);
+      benchmark::RegisterBenchmark(("BM_SurfaceKernel/" + simd_level_name(level) + (precise ? "/exact" : "/fast")).c_str(), BM_SurfaceKernel,
+                                   fn, precise)
+          ->Arg(16)
+          ->Arg(1024);
   for (const std::string b : {"pcavr", "pcl_kdtree", "pcl_octree"}) {
     // Names come out as BM_IndexBuild/<backend>/<points> (the Arg is appended).
     benchmark::RegisterBenchmark(("BM_IndexBuild/" + b).c_str(), BM_IndexBuild, b)

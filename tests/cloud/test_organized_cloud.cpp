@@ -12,6 +12,7 @@
 #include "cloud/median_kernel.hpp"
 #include "cloud/organized_cloud.hpp"
 #include "core/rng.hpp"
+#include "core/simd.hpp"
 
 namespace pcavr::cloud {
 namespace {
@@ -190,11 +191,9 @@ TEST(OrganizedCloud, MedianEqualsBruteForce) {
 }
 
 TEST(OrganizedCloud, EveryMedianKernelBuildGivesTheSameBits) {
-  std::vector<detail::MedianRowFn> builds = {detail::median_row_baseline()};
-#if defined(__x86_64__)
-  if (detail::median_row_avx2() && __builtin_cpu_supports("avx2")) builds.push_back(detail::median_row_avx2());
-  if (detail::median_row_avx512() && __builtin_cpu_supports("avx512f")) builds.push_back(detail::median_row_avx512());
-#endif
+  std::vector<detail::MedianRowFn> builds;
+  for (const auto& [level, fn] : runnable_kernels(detail::median_row_baseline(), detail::median_row_avx2(), detail::median_row_avx512()))
+    builds.push_back(fn);
   // A padded image as median_filter_5x5x5() builds it: 2 NaN columns/rows around, 16 more on the right.
   const int W = 53, H = 9, P = W + 20;
   std::vector<float> z(static_cast<std::size_t>(P) * (H + 4), std::numeric_limits<float>::quiet_NaN());

@@ -10,6 +10,7 @@
 
 #include "cloud/spatial_index.hpp"
 #include "core/rng.hpp"
+#include "core/simd.hpp"
 #include "haptics/implicit_surface.hpp"
 #include "haptics/surface_kernel.hpp"
 
@@ -36,11 +37,9 @@ detail::SurfaceLanes empty_lanes() {
 }
 
 std::vector<detail::AccumulateFn> kernels_this_cpu_runs() {
-  std::vector<detail::AccumulateFn> k = {detail::accumulate_baseline()};
-#if defined(__x86_64__)
-  if (detail::accumulate_avx2() && __builtin_cpu_supports("avx2")) k.push_back(detail::accumulate_avx2());
-  if (detail::accumulate_avx512() && __builtin_cpu_supports("avx512f")) k.push_back(detail::accumulate_avx512());
-#endif
+  std::vector<detail::AccumulateFn> k;
+  for (const auto& [level, fn] : runnable_kernels(detail::accumulate_baseline(), detail::accumulate_avx2(), detail::accumulate_avx512()))
+    k.push_back(fn);
   return k;
 }
 
