@@ -109,7 +109,7 @@ int run_probe(const std::vector<std::string>& argv) {
   summary["frame"] = cloud.frame;
   summary["config"] = config_file;
   summary["backend"] = settings.index.backend;
-  summary["guidance"] = settings.guidance.method;
+  summary["guidance"] = std::string(config::name_of(settings.guidance.method));
   summary["obstacle_clusters"] = model.obstacle_count();
   if (model.has_target()) summary["target_m"] = Json(Json::Array{model.target_m().x(), model.target_m().y(), model.target_m().z()});
   summary["ticks"] = ticks;
@@ -131,7 +131,7 @@ int run_probe(const std::vector<std::string>& argv) {
   write_file_atomic(out_dir / "probe.csv", csv);
   write_file_atomic(out_dir / "summary.json", summary.dump() + "\n");
   std::printf("probe          %ld ticks over %zu points (%s back-end, %s guidance)\n", ticks, cloud.size(),
-              settings.index.backend.c_str(), settings.guidance.method.c_str());
+              settings.index.backend.c_str(), std::string(config::name_of(settings.guidance.method)).c_str());
   std::printf("penetration    max %.3f mm of the %.1f mm tool sphere into the cloud\n", 1e3 * max_pen, 1e3 * r_tool);
   std::printf("force          max %.3f N, jitter %.4f N rms per tick\n", max_force, ticks > 1 ? std::sqrt(jitter_sq / (ticks - 1)) : 0.0);
   std::printf("timing         index build %.2f ms, tick median %.2f us, p99 %.2f us\n", build_ms, sorted[sorted.size() / 2],

@@ -5,11 +5,20 @@
 //     v("kp_task_per_s", kp_task_per_s, "task-space gain (1/s)", Range{0.0, 1000.0});
 //     v("method", method, "which estimator", Choices{"ewrls", "affrls"});
 //     v("limits", limits, "nested settings");            // a struct with its own visit()
+//     v("task", task, "task kind");                      // an enum with enum_names()
 //   }
+//
+// An enum field is read and written by name: beside the enum, declare its names once and a
+// function `enum_names(E)` that ADL finds, e.g.
+//
+//   enum class Source { kScene, kKinect };
+//   inline constexpr config::EnumNames<Source, 2> kSourceNames{{{Source::kScene, "scene"}, {Source::kKinect, "kinect"}}};
+//   constexpr const auto& enum_names(Source) { return kSourceNames; }
 //
 // and the same list loads YAML (unknown keys and out-of-range values are errors naming the file,
 // line and key), prints defaults and goes into a run's metadata.
 #include <algorithm>
+#include <array>
 #include <initializer_list>
 #include <string>
 #include <string_view>
@@ -31,6 +40,42 @@ struct Range {
 struct Choices {
   std::initializer_list<std::string_view> values;
 };
+
+// The names of an enum's values (see the header comment).
+template <class E>
+struct EnumName {
+  E value;
+  std::string_view name;
+};
+template <class E, std::size_t N>
+using EnumNames = std::array<EnumName<E>, N>;
+
+// The name of an enum value (its enum_names() entry).
+template <class E>
+constexpr std::string_view name_of(E value) {
+  for (const auto& e : enum_names(value))
+    if (e.value == value) return e.name;
+  return "?";
+}
+
+// The enum value named `name`; false when no value has that name.
+template <class E>
+bool parse_enum(std::string_view name, E& value) {
+  for (const auto& e : enum_names(E{}))
+    if (e.name == name) {
+      value = e.value;
+      return true;
+    }
+  return false;
+}
+
+// "a, b, c": the names of an enum's values, for messages.
+template <class E>
+std::string enum_choices() {
+  std::string s;
+  for (const auto& e : enum_names(E{})) s += (s.empty() ? "" : ", ") + std::string(e.name);
+  return s;
+}
 
 template <class T, class = void>
 struct IsSettings : std::false_type {};
@@ -92,6 +137,9 @@ void Loader::read(const YamlNode& n, T& field) {
     field = n.as_double();
   } else if constexpr (std::is_same_v<T, std::string>) {
     field = n.as_string();
+  } else if constexpr (std::is_enum_v<T>) {
+    const std::string name = n.as_string();
+    if (!parse_enum(name, field)) n.fail("'" + name + "' is not one of: " + enum_choices<T>());
   } else if constexpr (std::is_same_v<T, Vec3>) {
     const auto items = n.items();
     if (items.size() != 3) n.fail("expected a sequence of 3 numbers [x, y, z]");
@@ -158,6 +206,8 @@ class Writer {
       out_ << YAML::BeginMap;
       const_cast<T&>(field).visit(*this);
       out_ << YAML::EndMap;
+    } else if constexpr (std::is_enum_v<T>) {
+      out_ << std::string(name_of(field));
     } else {
       out_ << field;
     }

@@ -284,8 +284,6 @@ Vec3 pff_repulsion(const SpatialIndex& index, std::uint32_t obstacle_mask, const
 
 ConstraintModel::ConstraintModel(const HapticsSettings& settings, const std::string& where) : settings_(settings) {
   validate(settings_, where);
-  const auto& m = settings_.guidance.method;
-  guidance_ = m == "pff" ? GuidanceMethod::kPff : m == "none" ? GuidanceMethod::kNone : GuidanceMethod::kLaff;
   index_ = cloud::make_spatial_index(cloud::parse_backend(settings_.index.backend, where + ": index.backend"),
                                      settings_.index.cell_size_m, settings_.index.octree_resolution_m);
 }

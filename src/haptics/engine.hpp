@@ -18,8 +18,6 @@
 
 namespace pcavr::haptics {
 
-enum class GuidanceMethod { kLaff, kPff, kNone };
-
 // One frame's cloud made ready for ticks. Labels map to index slots: kLabelNone (table,
 // background) is forbidden but no obstacle for guidance; every other label is one obstacle
 // cluster (labels beyond the 31st share the last slot); target clusters are no obstacle and are
@@ -42,7 +40,7 @@ class ConstraintModel {
 
   const HapticsSettings& settings() const { return settings_; }
   const cloud::SpatialIndex& index() const { return *index_; }
-  GuidanceMethod guidance() const { return guidance_; }
+  GuidanceMethod guidance() const { return settings_.guidance.method; }
   std::uint32_t forbidden_mask() const { return forbidden_mask_; }
   std::uint32_t obstacle_mask() const { return obstacle_mask_; }
   bool has_target() const { return has_target_; }
@@ -52,7 +50,6 @@ class ConstraintModel {
 
  private:
   HapticsSettings settings_;
-  GuidanceMethod guidance_ = GuidanceMethod::kLaff;
   std::unique_ptr<cloud::SpatialIndex> index_;
   std::vector<std::uint8_t> slot_;          // scratch: slot per point
   std::vector<std::int32_t> target_labels_;

@@ -33,8 +33,13 @@ struct RegionalSettings {
   }
 };
 
+enum class GuidanceMethod { kLaff, kPff, kNone };  // paper 000's LAFF, paper 001's PFF, none
+inline constexpr config::EnumNames<GuidanceMethod, 3> kGuidanceMethodNames{
+    {{GuidanceMethod::kLaff, "laff"}, {GuidanceMethod::kPff, "pff"}, {GuidanceMethod::kNone, "none"}}};
+constexpr const auto& enum_names(GuidanceMethod) { return kGuidanceMethodNames; }
+
 struct GuidanceSettings {
-  std::string method = "laff";          // laff (paper 000), pff (paper 001), none
+  GuidanceMethod method = GuidanceMethod::kLaff;
   double influence_radius_m = 0.05;     // R_l
   int prediction_steps = 5;             // N_max
   double gamma_per_m = 100.0;           // sigmoid steepness: force decays over ~1/gamma = 1 cm
@@ -44,7 +49,7 @@ struct GuidanceSettings {
 
   template <class V>
   void visit(V& v) {
-    v("method", method, "guidance: laff, pff or none", config::Choices{{"laff", "pff", "none"}});
+    v("method", method, "guidance: laff, pff or none");
     v("influence_radius_m", influence_radius_m, "R_l (m)", config::Range{1e-3, 0.5});
     v("prediction_steps", prediction_steps, "N_max", config::Range{0, 20});
     v("gamma_per_m", gamma_per_m, "sigmoid steepness gamma (1/m)", config::Range{1e-3, 1e5});

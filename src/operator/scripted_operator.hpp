@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "core/config.hpp"
 #include "operator/mapping.hpp"
 #include "operator/operator.hpp"
 #include "sim/tool_path.hpp"
@@ -14,6 +15,8 @@
 namespace pcavr::op {
 
 enum class PathFrame { kDevice, kWorld };
+inline constexpr config::EnumNames<PathFrame, 2> kPathFrameNames{{{PathFrame::kWorld, "world"}, {PathFrame::kDevice, "device"}}};
+constexpr const auto& enum_names(PathFrame) { return kPathFrameNames; }
 
 class ScriptedOperator : public Operator {
  public:

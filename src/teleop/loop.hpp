@@ -1,55 +1,34 @@
 #pragma once
-// The closed loop in simulated time, deterministic and single-threaded: every 1 ms tick the
-// operator acts on the device, the device position maps to the HIP (paper 000 eq. 2), the
-// constraint engine turns HIP and cloud into the proxy and the device force (Environment II;
-// in Environment I the proxy is the HIP and the operator feels nothing), the arm controller
-// drives the slave tool towards the proxy and MuJoCo steps the physics. Metrics and a 1 kHz
-// trajectory come out.
+// The closed loop in simulated time, in MuJoCo's and Drake's manner: an immutable LoopModel
+// built once from the scenario, a plain LoopState, and step(), which advances one haptic tick
+// (1 ms) through the stages in the order of the data:
+//
+//   master       operator -> device -> mapping (paper 000 eq. 2) -> HIP
+//   constraints  HIP + latest cloud -> constraint engine -> proxy, device force
+//   slave_begin  MuJoCo's kinematics and contacts of the current state
+//   sensing      live camera: a frame delivered (re-indexing the constraints), the next captured
+//   task         a task that renders a contact (press) replaces the constraints' force
+//   slave_end    route -> path follower -> arm controller -> physics integration, collisions
+//   metrics      success dwell, tracking, forces, jitter
+//   recording    trajectory row, video frame
+//
+// Deterministic and single-threaded but for the camera's workers, whose frames arrive at fixed
+// simulated times (docs/architecture.md).
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
-#include "sim/contact_monitor.hpp"
+#include "teleop/constraints.hpp"
+#include "teleop/master.hpp"
+#include "teleop/metrics.hpp"
+#include "teleop/recording.hpp"
 #include "teleop/scenario.hpp"
+#include "teleop/sensing.hpp"
+#include "teleop/slave.hpp"
+#include "teleop/task.hpp"
 
 namespace pcavr::teleop {
-
-// One row of trajectory.csv (base frame, metres, newtons).
-struct TickRecord {
-  double t_s = 0;
-  Vec3 hip_m, proxy_m, ree_m;
-  Vec3 f_regional_N, f_attractive_N, f_repulsive_N, f_device_N, f_contact_N;
-  bool in_contact = false;  // the constraint engine holds the proxy on a surface
-  bool collision = false;   // the slave arm touches the environment (MuJoCo contact)
-};
-
-struct RunMetrics {
-  bool reached = false;
-  double time_to_target_s = -1;     // slave tool centre within tolerance of the goal (start of the dwell)
-  double proxy_time_to_target_s = -1;  // the same for the proxy (the virtual robot the operator sees)
-  int collisions = 0;               // collision events of the tool (probe), the task's target excluded
-  double max_penetration_m = 0;     // deepest MuJoCo penetration in those events
-  int link_collisions = 0;          // collision events of the other arm links (wrist, sensor, ...)
-  double max_force_N = 0;           // largest device force commanded
-  double path_length_m = 0;         // slave tool centre
-  double max_tracking_error_m = 0;  // slave tool centre to the target the path follower gave the arm
-  double max_slave_lag_m = 0;       // slave tool centre to the newest proxy (the route it still has to go)
-  double guidance_jitter_N = 0;     // rms per-tick change of the rendered guidance force
-  long missed_deadlines = 0;        // --realtime: ticks that finished after their wall-clock deadline
-  double duration_s = 0;            // simulated time run
-  double wall_s = 0;
-  int submovements = 0;             // simulated operator: corrective submovements planned
-  double hand_effort_Ns = 0;        // simulated operator: integral of |hand force|
-  double final_distance_m = 0;      // slave tool centre to the goal at the end
-  std::size_t cloud_points = 0;
-  long camera_frames = 0;           // live Kinect frames delivered after the first (each latency_frames periods after its capture)
-  // Press tasks: contact onset from the force, rendered vs true contact force (contact units),
-  // affRLS's stiffness at the end against the plate's.
-  double contact_onset_s = -1;
-  double rendered_force_rms_error_N = 0;
-  double k_hat_N_per_m = 0;
-  double k_true_N_per_m = 0;
-};
 
 struct RunOptions {
   bool record = true;      // keep the 1 kHz trajectory
@@ -57,6 +36,43 @@ struct RunOptions {
   std::function<void(double t_s, double duration_s)> progress;  // called every 0.1 s simulated
   std::string video_path;  // non-empty: render the run to this .mp4 (30 fps, overlays)
 };
+
+struct LoopModel {
+  Scenario scenario;
+  double dt_s = 0.001;
+  long ticks = 0;                  // duration limit
+  bool stop_when_done = true;
+  Vec3 start_m = Vec3::Zero();     // slave tool at the start (base frame)
+  MasterModel master;
+  ConstraintsModel constraints;
+  SensingModel sensing;
+  SlaveModel slave;
+  RecordingModel recording;
+};
+
+struct LoopState {
+  long tick = 0;                   // ticks done
+  bool done = false;               // the task is finished or the duration is over
+  MasterState master;
+  ConstraintsState constraints;
+  SensingState sensing;
+  std::unique_ptr<Task> task;
+  SlaveState slave;
+  MetricsState metrics;
+  RecordingState recording;
+  TickRecord last;                 // the latest tick's signals (f_contact_N only when recorded)
+};
+
+struct Loop {
+  LoopModel model;
+  LoopState state;
+};
+
+// Builds the model and the initial state: loads the rig, settles the tool at the start site,
+// captures the first cloud, indexes the constraints, creates the task and the operator.
+Loop make_loop(const Scenario& scenario, const RunOptions& options = {});
+// One haptic tick.
+void step(const LoopModel& model, LoopState& state);
 
 struct RunResult {
   RunMetrics metrics;
@@ -66,11 +82,10 @@ struct RunResult {
   Vec3 start_m = Vec3::Zero();
 };
 
-RunResult run_scenario(const Scenario& scenario, const RunOptions& options = {});
+// The run's result from the state after the last step (closes the video).
+RunResult finish_run(const LoopModel& model, LoopState& state, double wall_s);
 
-// The goal point of a reach task: the target's top face centre, raised by the tool radius plus
-// 2 mm (where the probe rests on it). Throws InputError naming the scenario if the body is
-// missing from the scene.
-Vec3 goal_point(const sim::World& world, const std::string& target_body, double tool_radius_m, const std::string& where);
+// make_loop, step until done (paced to the wall clock with options.realtime), finish_run.
+RunResult run_scenario(const Scenario& scenario, const RunOptions& options = {});
 
 }  // namespace pcavr::teleop

@@ -10,6 +10,11 @@ namespace pcavr::teleop {
 
 namespace {
 
+template <class E>
+std::string name(E value) {
+  return std::string(config::name_of(value));
+}
+
 void put(std::string& s, double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, ",%.6f", v);
@@ -75,10 +80,11 @@ Json metrics_json(const Scenario& sc, const RunResult& r) {
   const RunMetrics& m = r.metrics;
   Json j = Json::object();
   j["scenario"] = sc.name;
-  j["environment"] = sc.environment;
-  j["method"] = sc.environment == "II" ? sc.haptics.guidance.method : std::string("none");
-  j["operator"] = sc.operator_.kind == "simulated" ? sc.operator_.kind + ":" + sc.operator_.profile : sc.operator_.kind;
-  j["task"] = sc.task.kind;
+  j["environment"] = name(sc.environment);
+  j["method"] = sc.environment == Environment::kII ? name(sc.haptics.guidance.method) : std::string("none");
+  j["operator"] = sc.operator_.kind == OperatorKind::kSimulated ? name(sc.operator_.kind) + ":" + sc.operator_.profile
+                                                               : name(sc.operator_.kind);
+  j["task"] = name(sc.task.kind);
   j["target"] = sc.task.target;
   j["seed"] = sc.seed;
   j["reached"] = m.reached;
@@ -98,7 +104,7 @@ Json metrics_json(const Scenario& sc, const RunResult& r) {
   j["submovements"] = m.submovements;
   j["hand_effort_Ns"] = m.hand_effort_Ns;
   j["cloud_points"] = m.cloud_points;
-  if (sc.task.kind == "press") {
+  if (sc.task.kind == TaskKind::kPress) {
     j["contact_onset_s"] = m.contact_onset_s >= 0 ? Json(m.contact_onset_s) : Json();
     j["rendered_force_rms_error_N"] = m.rendered_force_rms_error_N;
     j["k_hat_N_per_m"] = m.k_hat_N_per_m;
@@ -133,11 +139,12 @@ std::string summary_paragraph(const Scenario& sc, const RunResult& r) {
   std::ostringstream o;
   o.setf(std::ios::fixed);
   o.precision(2);
-  o << sc.name << ": " << (sc.operator_.kind == "simulated" ? sc.operator_.profile + " simulated operator" : sc.operator_.kind + " operator")
-    << ", environment " << sc.environment
-    << (sc.environment == "II" ? " (regional + " + sc.haptics.guidance.method + " guidance)" : " (visual only)") << ", "
-    << sc.task.kind << " " << sc.task.target << ". ";
-  if (sc.task.kind != "free") {
+  const bool simulated = sc.operator_.kind == OperatorKind::kSimulated;
+  o << sc.name << ": " << (simulated ? sc.operator_.profile + " simulated operator" : name(sc.operator_.kind) + " operator")
+    << ", environment " << name(sc.environment)
+    << (sc.environment == Environment::kII ? " (regional + " + name(sc.haptics.guidance.method) + " guidance)" : " (visual only)")
+    << ", " << name(sc.task.kind) << " " << sc.task.target << ". ";
+  if (sc.task.kind != TaskKind::kFree) {
     if (m.reached) o << "Reached the target in " << m.time_to_target_s << " s";
     else o << "Did not reach the target within " << m.duration_s << " s (" << 1000 * m.final_distance_m << " mm away at the end)";
     o << "; ";
@@ -149,7 +156,7 @@ std::string summary_paragraph(const Scenario& sc, const RunResult& r) {
   if (m.link_collisions) o << " and " << m.link_collisions << " of other arm links";
   o << ", path " << m.path_length_m << " m, peak device force " << m.max_force_N << " N, guidance jitter "
     << 1000 * m.guidance_jitter_N << " mN/tick";
-  if (sc.operator_.kind == "simulated") o << ", " << m.submovements << " submovements";
+  if (simulated) o << ", " << m.submovements << " submovements";
   o << ". Simulated " << m.duration_s << " s in " << m.wall_s << " s wall (" << (m.wall_s > 0 ? m.duration_s / m.wall_s : 0.0)
     << "x real time).";
   return o.str();

@@ -37,12 +37,13 @@ Scenario load_scenario(const std::string& path, const std::vector<std::string>& 
 
   // The two blocks that are not plain settings are read here; the field list reads the rest.
   YAML::Node params;
+  std::string method;  // overrides the preset's guidance.method when set
   if (node.has("constraints")) {
     const YamlNode c = node.at("constraints");
     if (!c.is_map()) c.fail("expected a mapping with preset, method, params");
     for (const auto& key : c.keys()) {
       if (key == "preset") sc.constraints_preset = c.at(key).as_string();
-      else if (key == "method") sc.method = c.at(key).as_string();
+      else if (key == "method") method = c.at(key).as_string();
       else if (key == "params") params = c.at(key).raw();
       else c.at(key).fail("unknown key '" + key + "' (known keys: preset, method, params)");
     }
@@ -61,17 +62,16 @@ Scenario load_scenario(const std::string& path, const std::vector<std::string>& 
   YamlNode preset_doc = YamlNode::load_file(preset);
   YAML::Node hp = params ? merged(preset_doc.raw(), params) : preset_doc.raw();
   config::load_into(YamlNode(hp, params ? path + " (constraints.params over " + preset + ")" : preset, ""), sc.haptics);
-  if (!sc.method.empty()) {
-    if (sc.method != "laff" && sc.method != "pff" && sc.method != "none")
-      node.at("constraints").at("method").fail("'" + sc.method + "' is not one of: laff, pff, none");
-    sc.haptics.guidance.method = sc.method;
-  }
+  if (!method.empty() && !config::parse_enum(method, sc.haptics.guidance.method))
+    node.at("constraints").at("method").fail("'" + method + "' is not one of: " + config::enum_choices<haptics::GuidanceMethod>());
   haptics::validate(sc.haptics, path);
 
-  if (sc.operator_.kind == "replay" && sc.operator_.path_file.empty())
+  if (sc.operator_.kind == OperatorKind::kReplay && sc.operator_.path_file.empty())
     node.at("operator").fail("a replay operator needs path_file");
-  if (sc.operator_.kind == "scripted" && sc.operator_.path_file.empty() && sc.operator_.waypoints_m.size() < 1)
+  if (sc.operator_.kind == OperatorKind::kScripted && sc.operator_.path_file.empty() && sc.operator_.waypoints_m.size() < 1)
     node.at("operator").fail("a scripted operator needs waypoints_m or path_file");
+  if (sc.cloud.source == CloudSource::kKinect && sc.task.kind == TaskKind::kPress)
+    throw InputError(path + ": cloud.source: kinect is not supported for press tasks (the plate would be forbidden); use scene");
   return sc;
 }
 

@@ -12,15 +12,39 @@
 #include "estimation/affrls.hpp"
 #include "haptics/settings.hpp"
 #include "operator/mapping.hpp"
+#include "operator/scripted_operator.hpp"
 #include "teleop/scene_cloud.hpp"
 
 namespace pcavr::teleop {
 
+// The scenario's choices, read by name from the YAML (config::EnumNames) and compared as values.
+enum class OperatorKind { kScripted, kReplay, kSimulated };
+inline constexpr config::EnumNames<OperatorKind, 3> kOperatorKindNames{
+    {{OperatorKind::kScripted, "scripted"}, {OperatorKind::kReplay, "replay"}, {OperatorKind::kSimulated, "simulated"}}};
+constexpr const auto& enum_names(OperatorKind) { return kOperatorKindNames; }
+
+// Reach: paper 000's Task II (S to a target); free: Task I (move freely for the duration);
+// press: paper 001's contact task (press a plate, its contact identified and rendered).
+enum class TaskKind { kReach, kFree, kPress };
+inline constexpr config::EnumNames<TaskKind, 3> kTaskKindNames{
+    {{TaskKind::kReach, "reach"}, {TaskKind::kFree, "free"}, {TaskKind::kPress, "press"}}};
+constexpr const auto& enum_names(TaskKind) { return kTaskKindNames; }
+
+// Environment I: visual feedback only; II: regional + guidance constraints (paper 000).
+enum class Environment { kI, kII };
+inline constexpr config::EnumNames<Environment, 2> kEnvironmentNames{{{Environment::kI, "I"}, {Environment::kII, "II"}}};
+constexpr const auto& enum_names(Environment) { return kEnvironmentNames; }
+
+// Scene: exact surfaces sampled from MuJoCo; kinect: the rendered synthetic Kinect's cloud.
+enum class CloudSource { kScene, kKinect };
+inline constexpr config::EnumNames<CloudSource, 2> kCloudSourceNames{{{CloudSource::kScene, "scene"}, {CloudSource::kKinect, "kinect"}}};
+constexpr const auto& enum_names(CloudSource) { return kCloudSourceNames; }
+
 struct OperatorSettings {
-  std::string kind = "simulated";       // scripted | replay | simulated
+  OperatorKind kind = OperatorKind::kSimulated;
   std::string profile = "experienced";  // simulated: experienced | novice
   int seed_offset = 0;                  // added to the scenario seed for the operator's draws
-  std::string frame = "world";          // scripted/replay paths: world (base) or device frame
+  op::PathFrame frame = op::PathFrame::kWorld;  // scripted/replay paths: world (base) or device frame
   std::vector<Vec3> waypoints_m;        // scripted: visited at speed_m_per_s ...
   double speed_m_per_s = 0.1;
   std::string path_file;                // ... or timed rows t, x, y, z from a CSV (scripted/replay)
@@ -29,10 +53,10 @@ struct OperatorSettings {
   template <class V>
   void visit(V& v) {
     using config::Range;
-    v("kind", kind, "operator", config::Choices{{"scripted", "replay", "simulated"}});
+    v("kind", kind, "operator");
     v("profile", profile, "simulated operator profile", config::Choices{{"experienced", "novice"}});
     v("seed_offset", seed_offset, "added to the scenario seed", Range{0, 1e9});
-    v("frame", frame, "frame of scripted/replayed paths", config::Choices{{"world", "device"}});
+    v("frame", frame, "frame of scripted/replayed paths");
     v("waypoints_m", waypoints_m, "scripted waypoints (m)");
     v("speed_m_per_s", speed_m_per_s, "scripted speed (m/s)", Range{1e-4, 10.0});
     v("path_file", path_file, "CSV with t, x, y, z rows");
@@ -41,7 +65,7 @@ struct OperatorSettings {
 };
 
 struct TaskSettings {
-  std::string kind = "reach";       // reach (paper 000 Task II), free (Task I), press (paper 001 contact)
+  TaskKind kind = TaskKind::kReach;
   std::string start = "S";          // site where the tool starts
   std::string target = "target_T1"; // body to reach or press
   double tolerance_m = 0.02;        // reached: tool centre this close to the goal point ...
@@ -50,7 +74,7 @@ struct TaskSettings {
   template <class V>
   void visit(V& v) {
     using config::Range;
-    v("kind", kind, "task", config::Choices{{"reach", "free", "press"}});
+    v("kind", kind, "task");
     v("start", start, "start site");
     v("target", target, "target body");
     v("tolerance_m", tolerance_m, "success tolerance (m)", Range{1e-4, 1.0});
@@ -59,7 +83,7 @@ struct TaskSettings {
 };
 
 struct CloudSourceSettings {
-  std::string source = "scene";   // scene: exact surfaces sampled from MuJoCo; kinect: rendered
+  CloudSource source = CloudSource::kScene;
   double rate_hz = 30.0;          // kinect: camera and cloud update rate
   bool static_cloud = true;       // kinect: capture once at the start (the papers' static cloud)
   bool concurrent = true;         // kinect, live: process frames on their own threads (same outputs)
@@ -70,7 +94,7 @@ struct CloudSourceSettings {
   template <class V>
   void visit(V& v) {
     using config::Range;
-    v("source", source, "cloud source", config::Choices{{"scene", "kinect"}});
+    v("source", source, "cloud source");
     v("rate_hz", rate_hz, "camera update rate (Hz)", Range{0.1, 120.0});
     v("static_cloud", static_cloud, "capture the cloud once at the start");
     v("concurrent", concurrent, "live camera frames on their own threads (identical outputs)");
@@ -111,9 +135,8 @@ struct Scenario {
   op::MappingSettings mapping;
   OperatorSettings operator_;
   TaskSettings task;
-  std::string environment = "II";        // I: visual only; II: regional + guidance constraints
+  Environment environment = Environment::kII;
   std::string constraints_preset = "config/haptics.yaml";
-  std::string method = "";               // overrides guidance.method when set: laff | pff | none
   haptics::HapticsSettings haptics;      // preset + constraints.params, after overrides
   CloudSourceSettings cloud;
   PressSettings press;
@@ -132,7 +155,7 @@ struct Scenario {
     v("mapping", mapping, "master-slave mapping (paper 000 eq. 2)");
     v("operator", operator_, "operator");
     v("task", task, "task");
-    v("environment", environment, "I (visual only) or II (haptic constraints)", config::Choices{{"I", "II"}});
+    v("environment", environment, "I (visual only) or II (haptic constraints)");
     v("cloud", cloud, "point cloud source");
     v("press", press, "press task: plate, sensing, estimator, rendering");
     v("duration_s", duration_s, "duration limit (s)", Range{0.001, 3600.0});

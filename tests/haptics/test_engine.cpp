@@ -52,7 +52,7 @@ TEST(Engine, TheThreeBackEndsGiveTheSameProxyAndForcesWithin1e6N) {
 }
 
 void run_ticks(const cloud::PointCloud& c, const std::vector<Vec3>& hips) {
-  for (const char* method : {"laff", "pff"}) {
+  for (const GuidanceMethod method : {GuidanceMethod::kLaff, GuidanceMethod::kPff}) {
     HapticsSettings s;
     s.guidance.method = method;
     ConstraintModel model(s);
@@ -62,10 +62,10 @@ void run_ticks(const cloud::PointCloud& c, const std::vector<Vec3>& hips) {
     TickOutput out;
     for (const Vec3& h : hips) {
       tick(model, st, h, out);
-      ASSERT_TRUE(out.proxy_m.allFinite()) << method;
-      ASSERT_TRUE(out.f_device_N.allFinite()) << method;
-      ASSERT_TRUE(out.f_regional_N.allFinite()) << method;
-      ASSERT_TRUE(out.f_repulsive_N.allFinite()) << method;
+      ASSERT_TRUE(out.proxy_m.allFinite()) << config::name_of(method);
+      ASSERT_TRUE(out.f_device_N.allFinite()) << config::name_of(method);
+      ASSERT_TRUE(out.f_regional_N.allFinite()) << config::name_of(method);
+      ASSERT_TRUE(out.f_repulsive_N.allFinite()) << config::name_of(method);
       ASSERT_LE(out.f_device_N.norm(), s.device.peak_force_N + 1e-12);
     }
   }

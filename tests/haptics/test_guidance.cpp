@@ -133,7 +133,7 @@ TEST(Pff, SinglePlaneGivesTheSameForceAsOneLocalSurface) {
 }
 
 TEST(Engine, AttractionPointsAtTheTargetAndGuidanceIsSelectable) {
-  for (const char* method : {"laff", "pff", "none"}) {
+  for (const GuidanceMethod method : {GuidanceMethod::kLaff, GuidanceMethod::kPff, GuidanceMethod::kNone}) {
     HapticsSettings s;
     s.guidance.method = method;
     s.device.smoothing = false;
@@ -143,14 +143,14 @@ TEST(Engine, AttractionPointsAtTheTargetAndGuidanceIsSelectable) {
     ConstraintState st;
     TickOutput out;
     tick(model, st, Vec3(0.0, 0.0, 0.1), out);
-    if (std::string(method) == "none") {
+    if (method == GuidanceMethod::kNone) {
       EXPECT_EQ(out.f_attractive_N, Vec3::Zero());
       continue;
     }
     const Vec3 to_target = Vec3(0.3, 0.1, 0.2) - out.proxy_m;
-    EXPECT_NEAR(out.f_attractive_N.normalized().dot(to_target.normalized()), 1.0, 1e-12) << method;
+    EXPECT_NEAR(out.f_attractive_N.normalized().dot(to_target.normalized()), 1.0, 1e-12) << config::name_of(method);
     EXPECT_NEAR(out.f_attractive_N.norm(), s.guidance.gain_N_m * s.guidance.lambda_per_m2 * to_target.norm(), 1e-12);
-    EXPECT_EQ(out.f_repulsive_N, Vec3::Zero()) << method;  // standing still
+    EXPECT_EQ(out.f_repulsive_N, Vec3::Zero()) << config::name_of(method);  // standing still
   }
 }
 

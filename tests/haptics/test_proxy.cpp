@@ -12,7 +12,7 @@ namespace {
 
 HapticsSettings regional_only() {
   HapticsSettings s;
-  s.guidance.method = "none";
+  s.guidance.method = GuidanceMethod::kNone;
   return s;
 }
 

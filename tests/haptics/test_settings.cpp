@@ -35,9 +35,9 @@ TEST(HapticsSettings, PaperPresetHoldsTheLiteralValues) {
 
 TEST(HapticsSettings, PffPresetDiffersFromTheDefaultOnlyInTheGuidanceMethod) {
   HapticsSettings p = load_haptics_settings("config/haptics_pff.yaml");
-  EXPECT_EQ(p.guidance.method, "pff");
+  EXPECT_EQ(p.guidance.method, GuidanceMethod::kPff);
   EXPECT_EQ(ConstraintModel(p).guidance(), GuidanceMethod::kPff);
-  p.guidance.method = "laff";
+  p.guidance.method = GuidanceMethod::kLaff;
   EXPECT_EQ(config::to_yaml(p), config::to_yaml(HapticsSettings{}));
 }
 

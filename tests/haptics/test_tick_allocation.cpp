@@ -50,7 +50,7 @@ TEST(TickAllocation, TheGuardCountsAllocations) {
 
 TEST(TickAllocation, ATickAllocatesNothingWithLaffOrPff) {
   const auto cloud = testing::kinect_table_cloud(320, 240, true, 5);
-  for (const char* method : {"laff", "pff"}) {
+  for (const GuidanceMethod method : {GuidanceMethod::kLaff, GuidanceMethod::kPff}) {
     HapticsSettings s;
     s.guidance.method = method;
     ConstraintModel model(s);
@@ -71,9 +71,9 @@ TEST(TickAllocation, ATickAllocatesNothingWithLaffOrPff) {
       }
       allocations = g_allocations;
     }
-    EXPECT_EQ(allocations, 0) << method;
-    EXPECT_GT(contacts, 100) << method;  // the path exercised the proxy's sweep and slide
-    EXPECT_GT(repelled, 100) << method;  // and the guidance
+    EXPECT_EQ(allocations, 0) << config::name_of(method);
+    EXPECT_GT(contacts, 100) << config::name_of(method);  // the path exercised the proxy's sweep and slide
+    EXPECT_GT(repelled, 100) << config::name_of(method);  // and the guidance
   }
 }
 

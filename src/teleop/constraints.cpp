@@ -1,0 +1,26 @@
+#include "teleop/constraints.hpp"
+
+namespace pcavr::teleop {
+
+ConstraintsModel make_constraints_model(const Scenario& sc) { return ConstraintsModel{sc.environment == Environment::kII}; }
+
+ConstraintsState make_constraints_state(const Scenario& sc, const SceneCloud& cloud, double device_peak_force_N,
+                                        double device_continuous_force_N) {
+  haptics::HapticsSettings hs = sc.haptics;
+  hs.device.peak_force_N = device_peak_force_N;  // the engine clamps to the device in use
+  hs.device.continuous_force_N = device_continuous_force_N;
+  ConstraintsState s{haptics::ConstraintModel(hs, sc.file), {}};
+  update_constraints(s, cloud);
+  return s;
+}
+
+haptics::TickOutput constraints_step(const ConstraintsModel& model, ConstraintsState& s, const Vec3& hip_base_m) {
+  haptics::TickOutput out;
+  if (model.enabled) haptics::tick(s.engine, s.tick, hip_base_m, out);
+  else out.proxy_m = hip_base_m;
+  return out;
+}
+
+void update_constraints(ConstraintsState& s, const SceneCloud& cloud) { s.engine.update_cloud(cloud.cloud, cloud.clusters); }
+
+}  // namespace pcavr::teleop

@@ -1,0 +1,31 @@
+#pragma once
+// Constraints stage: the HIP and the latest cloud -> the constraint engine (regional and
+// guidance constraints, paper 000 / paper 001) -> the proxy and the device force. In
+// Environment I there are no constraints: the proxy is the HIP and the operator feels nothing.
+#include "haptics/engine.hpp"
+#include "teleop/scenario.hpp"
+#include "teleop/scene_cloud.hpp"
+
+namespace pcavr::teleop {
+
+struct ConstraintsModel {
+  bool enabled = true;  // Environment II
+};
+
+struct ConstraintsState {
+  haptics::ConstraintModel engine;  // the indexed cloud of the latest frame
+  haptics::ConstraintState tick;    // proxy, filters, counters
+};
+
+ConstraintsModel make_constraints_model(const Scenario& sc);
+// The engine with the scenario's settings (its device limits those of `device_peak_force_N`,
+// `device_continuous_force_N`), indexed on `cloud`.
+ConstraintsState make_constraints_state(const Scenario& sc, const SceneCloud& cloud, double device_peak_force_N,
+                                        double device_continuous_force_N);
+
+// One tick at the HIP (base frame).
+haptics::TickOutput constraints_step(const ConstraintsModel& model, ConstraintsState& state, const Vec3& hip_base_m);
+// A new frame's cloud (outside the tick's budget: re-indexes).
+void update_constraints(ConstraintsState& state, const SceneCloud& cloud);
+
+}  // namespace pcavr::teleop

@@ -1,0 +1,52 @@
+#pragma once
+// Recording stage: the 1 kHz trajectory (trajectory.csv) and, on request, a 30 fps video of the
+// run with the cloud, proxy, HIP and device force overlaid.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "cloud/point_cloud.hpp"
+#include "core/math.hpp"
+#include "sim/world.hpp"
+
+namespace pcavr::teleop {
+
+class RunVideo;
+
+// One row of trajectory.csv (base frame, metres, newtons).
+struct TickRecord {
+  double t_s = 0;
+  Vec3 hip_m, proxy_m, ree_m;
+  Vec3 f_regional_N, f_attractive_N, f_repulsive_N, f_device_N, f_contact_N;
+  bool in_contact = false;  // the constraint engine holds the proxy on a surface
+  bool collision = false;   // the slave arm touches the environment (MuJoCo contact)
+};
+
+struct RecordingModel {
+  bool trajectory = true;     // keep the 1 kHz rows
+  long video_every_ticks = 1;
+  int target_body = -1;       // f_contact_N: the target's contact force on the arm
+};
+
+struct RecordingState {
+  std::vector<TickRecord> trajectory;
+  std::unique_ptr<RunVideo> video;
+  RecordingState();
+  RecordingState(RecordingState&&) noexcept;
+  RecordingState& operator=(RecordingState&&) noexcept;
+  ~RecordingState();
+};
+
+RecordingModel make_recording_model(bool trajectory, int target_body, double dt_s);
+// `video_path` empty: no video.
+RecordingState make_recording_state(const RecordingModel& model, const sim::World& world, const std::string& video_path,
+                                    long ticks);
+
+// Tick `tick`'s row (its f_contact_N is read from the world here) and, every video_every_ticks,
+// a video frame of the world's current state.
+void record_step(const RecordingModel& model, RecordingState& state, sim::World& world, TickRecord row,
+                 const cloud::PointCloud& cloud, long tick);
+// Closes the video file (moves it into place).
+void finish_recording(RecordingState& state);
+
+}  // namespace pcavr::teleop

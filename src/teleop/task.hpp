@@ -1,0 +1,67 @@
+#pragma once
+// Tasks as strategies: reach (paper 000 Task II: S to a target), free tour (Task I: move for the
+// duration) and press (paper 001: press a plate whose contact is identified and rendered). A
+// task owns its goal, its success rule and dwell, whether it renders a contact in place of the
+// constraints' force, and the metrics only it has; the loop asks it and never tests its kind.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "haptics/engine.hpp"
+#include "sim/world.hpp"
+#include "teleop/scenario.hpp"
+
+namespace pcavr::teleop {
+
+struct RunMetrics;
+
+// "Within tolerance for the dwell time": the entry time once the dwell is complete.
+struct DwellDetector {
+  double tolerance_m = 0, dwell_s = 0;
+  double entered_s = -1;
+  double reached_s = -1;
+  void update(double t_s, double distance_m);
+};
+
+class Task {
+ public:
+  virtual ~Task() = default;
+
+  // The point the operator aims at (base frame, m).
+  const Vec3& goal_m() const { return goal_m_; }
+  // Bodies whose points are no forbidden region (left out of the scene cloud).
+  virtual std::vector<std::string> unforbidden_bodies() const { return {}; }
+
+  // After World::begin_step(), with this tick's HIP: a task that renders a contact replaces the
+  // constraints' forces in `out` with it and returns true while it does.
+  virtual bool render_contact(sim::World& world, const Vec3& hip_base_m, haptics::TickOutput& out) = 0;
+  // The route point the slave is given for this tick's proxy (base frame, m).
+  virtual Vec3 slave_route(const Vec3& proxy_base_m) = 0;
+  // Success bookkeeping at the end of a tick: slave tool, proxy, and whether a contact was rendered.
+  void observe(double t_s, const Vec3& ree_base_m, const Vec3& proxy_base_m, bool rendering);
+  double reached_s() const { return slave_.reached_s; }        // slave tool dwelt at the goal (-1: not yet)
+  double proxy_reached_s() const { return proxy_.reached_s; }  // the same for the proxy
+  // The run may end: the task's success rule and the operator's own judgement.
+  virtual bool finished(bool operator_done) const = 0;
+  // Writes the metrics only this task has.
+  virtual void finish(RunMetrics&) const {}
+
+ protected:
+  Task(const Vec3& goal_m, const TaskSettings& s) : goal_m_(goal_m), slave_{s.tolerance_m, s.dwell_s}, proxy_{s.tolerance_m, s.dwell_s} {}
+  // Distance of the slave tool from success (m).
+  virtual double slave_distance_m(const Vec3& ree_base_m, bool rendering) const = 0;
+
+ private:
+  Vec3 goal_m_;
+  DwellDetector slave_, proxy_;
+};
+
+// The goal point of a reach task: the target's top face centre, raised by the tool radius plus
+// 2 mm (where the probe rests on it). Throws InputError naming the scenario if the body is
+// missing from the scene.
+Vec3 goal_point(const sim::World& world, const std::string& target_body, double tool_radius_m, const std::string& where);
+
+// The scenario's task; `target_goal_m` is goal_point() of its target on the scene as loaded.
+std::unique_ptr<Task> make_task(const Scenario& sc, sim::World& world, const Vec3& target_goal_m, double device_peak_force_N);
+
+}  // namespace pcavr::teleop
