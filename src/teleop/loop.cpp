@@ -50,17 +50,27 @@ Loop make_loop(const Scenario& sc, const RunOptions& opt) {
   m.slave = make_slave_model(sc, *rig, q_tool);
   m.recording = make_recording_model(opt.record, m.slave.target_body, dt);
 
-  LoopState s;
-  s.task = make_task(sc, world, target_goal, m.master.device.peak_force_N);
-  m.sensing = make_sensing_model(sc, dt, s.task->goal_m());
-  s.sensing = make_sensing_state(sc, m.sensing, world, s.task->unforbidden_bodies());
-  s.constraints = make_constraints_state(sc, s.sensing.cloud, m.master.device.peak_force_N, m.master.device.continuous_force_N);
-  s.recording = make_recording_state(m.recording, world, opt.video_path, m.ticks);
-  s.master = make_master_state(sc, m.master, world, m.start_m);
-  s.slave = make_slave_state(sc, std::move(rig));
-  s.metrics = make_metrics_state(m.start_m);
-  s.metrics.m.cloud_points = s.sensing.cloud.cloud.size();
-  s.last.proxy_m = s.last.hip_m = s.last.ree_m = m.start_m;
+  std::unique_ptr<Task> task = make_task(sc, world, target_goal, m.master.device.peak_force_N);
+  m.sensing = make_sensing_model(sc, dt, task->goal_m());
+  SensingState sensing = make_sensing_state(sc, m.sensing, world, task->unforbidden_bodies());
+  ConstraintsState constraints =
+      make_constraints_state(sc, sensing.cloud, m.master.device.peak_force_N, m.master.device.continuous_force_N);
+  RecordingState recording = make_recording_state(m.recording, world, opt.video_path, m.ticks);
+  MasterState master = make_master_state(sc, m.master, world, m.start_m);
+  MetricsState metrics = make_metrics_state(m.start_m);
+  metrics.m.cloud_points = sensing.cloud.cloud.size();
+  TickRecord last;
+  last.proxy_m = last.hip_m = last.ree_m = m.start_m;
+  LoopState s{0,
+              false,
+              std::move(master),
+              std::move(constraints),
+              std::move(sensing),
+              std::move(task),
+              make_slave_state(sc, std::move(rig)),
+              std::move(metrics),
+              std::move(recording),
+              last};
   return Loop{std::move(m), std::move(s)};
 }
 
