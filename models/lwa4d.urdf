@@ -1,6 +1,6 @@
 <?xml version="1.0"?>
 <!--
-  Schunk LWA 4D, 7-DoF, written for pcavr from the public figures gathered in shared/REFERENCE.md
+  Schunk LWA 4D, 7-DoF, written for pcavr from the arm's published figures (docs/workcell.md, "Arm")
   (kinematics after ipa320/schunk_modular_robotics lwa4d.urdf.xacro: joint origins relative to the
   previous joint frame, every axis +z; limits include the 0.02 rad safety margin).
 

@@ -1,8 +1,8 @@
 #pragma once
-// Kinect v1 depth model applied to a clean rendered depth image (shared/REFERENCE.md, Kinect v1):
-// lateral jitter, axial noise sigma_z(z), disparity quantisation, range limits and dropouts at
-// depth edges and grazing incidence. Seeded: the same clean image, settings and generator state
-// give the same noisy image.
+// Kinect v1 depth model applied to a clean rendered depth image (docs/sensor.md, "What each
+// stage does", Kinect v1 noise): lateral jitter, axial noise sigma_z(z), disparity quantisation,
+// range limits and dropouts at depth edges and grazing incidence. Seeded: the same clean image,
+// settings and generator state give the same noisy image.
 #include <cstddef>
 #include <cstdint>
 #include <vector>

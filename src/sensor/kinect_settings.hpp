@@ -1,6 +1,6 @@
 #pragma once
 // Settings of the synthetic Kinect v1 (config/sensor/kinect_v1.yaml). Defaults are the Kinect v1
-// figures of shared/REFERENCE.md (Nguyen, Izadi & Lovell 2012 for the axial noise).
+// figures in docs/sensor.md, "What each stage does" (Nguyen, Izadi & Lovell 2012 for the axial noise).
 #include <cstdint>
 #include <string>
 

@@ -28,7 +28,7 @@ TEST(ArmModel, UrdfHasSevenRevoluteJointsWithTheirLimitsAndTheToolFrame) {
 }
 
 TEST(ArmModel, ZeroPoseMatchesThePublishedAxisHeights) {
-  // shared/REFERENCE.md: axes meet at 0.38, 0.708, 1.031 m; flange at 1.1134 m. Our tool centre
+  // Published LWA 4D kinematics: axes meet at 0.38, 0.708, 1.031 m; flange at 1.1134 m. Our tool centre
   // point is 0.143 m beyond the flange (33 mm sensor + 110 mm probe).
   const ArmSpec arm = load_arm_urdf("models/lwa4d.urdf");
   const Iso3 tcp = forward_kinematics(arm, VecX::Zero(7));
