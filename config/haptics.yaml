@@ -1,6 +1,6 @@
 # Constraint engine (regional constraint + guidance), SI units. This is the working default for
 # Kinect-like clouds (2-3 mm point spacing) and the arm's spherical probe (radius 10 mm);
-# config/haptics_paper.yaml keeps the papers' literal values. Why each value: README.md ("Haptic constraints").
+# config/haptics_paper.yaml keeps the papers' literal values. Why each value: docs/constraints.md ("Parameters").
 tick_s: 0.001
 regional:
   tool_radius_m: 0.010          # the probe sphere; the whole sphere is kept outside the cloud

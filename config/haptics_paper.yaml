@@ -2,7 +2,7 @@
 # N_max = 5), read in SI units: K = 10 N/m, B = 0.1 N s/m. gamma, lambda and A_F are not given in
 # either paper; they are the default's. On Kinect clouds this preset is soft (1 mm -> 0.01 N) and
 # its 1 mm detection radius sees almost no points around the proxy (the contact normal then falls
-# back to the nearest point's); the no-penetration guarantee is unaffected. See README.md ("Haptic constraints").
+# back to the nearest point's); the no-penetration guarantee is unaffected. See docs/constraints.md ("Parameters").
 tick_s: 0.001
 regional:
   tool_radius_m: 0.010

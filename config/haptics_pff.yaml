@@ -1,6 +1,6 @@
 # Constraint engine with paper 001's robot-centred potential force field as the guidance
-# constraint (three concentric shells of R_l/3 around the REE, see README.md ("Haptic constraints")); everything
-# else as config/haptics.yaml.
+# constraint (three concentric shells of R_l/3 around the REE, see docs/constraints.md ("How it is
+# built")); everything else as config/haptics.yaml.
 tick_s: 0.001
 regional:
   tool_radius_m: 0.010          # the probe sphere; the whole sphere is kept outside the cloud

@@ -27,8 +27,8 @@ environments:
     constraints.method: laff
 baseline: I
 # Held by `pcavr check --study DIR`: regression bounds on what the simulated operators show
-# today (600 trials: collisions fall by 73-100 %, times stay within a few % - see
-# README.md ("User studies")). The papers' own claims (time reductions of 59-82 %) are in
+# today (600 trials: collisions fall by 73-100 %, times stay within a few % - see docs/study.md
+# ("The reproduced study, honestly")). The papers' own claims (time reductions of 59-82 %) are in
 # config/study/paper_claims.yaml: pcavr check --study DIR --expect config/study/paper_claims.yaml
 expect:
   reach.II.T1.collisions_mean: {max: 0.05}

@@ -58,7 +58,7 @@ struct PipelineSettings {
   double self_filter_margin_m = 0.02;  // padding of the arm's link geometry
   double touch_sigma_m = 0.0;          // error of the simulated marker touch (per axis)
   double touch_yaw_sigma_deg = 0.0;
-  bool refine_marker_with_depth = false;  // depth-plane refinement: for clean depth only (README.md, "Synthetic Kinect")
+  bool refine_marker_with_depth = false;  // depth-plane refinement: for clean depth only (docs/sensor.md, "What each stage does")
   double marker_side_m = 0.100;
   int marker_id = 0;
   SegmentationSettings segmentation;

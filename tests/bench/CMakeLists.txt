@@ -1,5 +1,5 @@
 # Google Benchmark programs: one executable per bench_*.cpp, linked with every pcavr module.
-# Built by the test command, never run by ctest; run them by hand (see README, "Performance").
+# Built by the test command, never run by ctest; run them by hand (see docs/performance.md).
 find_package(benchmark REQUIRED)
 set(pcavr_bench_modules)
 foreach(m core sim sensor cloud haptics estimation contact operator teleop)

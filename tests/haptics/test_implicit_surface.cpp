@@ -38,8 +38,8 @@ TEST(Wendland, WeightIsThreeAtZeroZeroAtRAndDecreasing) {
 }
 
 // Queries 8-15 mm off the surface (the proxy rests 11 mm from the points; closer in, residual
-// noise tilts eq. (6) more, see README.md, "Haptic constraints"): en within 2 deg of the true normal, f within
-// 0.5 mm of the signed distance.
+// noise tilts eq. (6) more, see docs/constraints.md, "Parameters"): en within 2 deg of the true
+// normal, f within 0.5 mm of the signed distance.
 template <class Truth>
 void check_surface(const cloud::PointCloud& c, Truth truth, const std::vector<Vec3>& queries) {
   auto index = index_of(c);
