@@ -20,9 +20,6 @@ guidance:
   gain_N_m: 0.04                # A_F: peak repulsion A_F*gamma/4 = 1 N at the surface
   pff_region_weights: [0.3333333333333333, 0.3333333333333333, 0.3333333333333333]
 device:
-  peak_force_N: 3.3             # Geomagic Touch
-  continuous_force_N: 0.88      # Geomagic Touch
-  continuous_time_constant_s: 1.0
   smoothing: true               # guidance only; the regional constraint is never delayed
   guidance_time_constant_s: 0.02
   guidance_rate_limit_N_per_s: 40.0

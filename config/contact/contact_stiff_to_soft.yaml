@@ -44,4 +44,4 @@ estimators:
     variance_samples: 200
 render:
   force_scale: 0.05
-  device_max_force_N: 3.3
+  device: geomagic_touch

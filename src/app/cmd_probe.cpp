@@ -12,6 +12,7 @@
 #include "core/files.hpp"
 #include "core/json.hpp"
 #include "haptics/engine.hpp"
+#include "operator/device.hpp"
 #include "sim/tool_path.hpp"
 
 namespace pcavr::app {
@@ -38,7 +39,8 @@ std::string fmt(double x) {
 }
 
 int run_probe(const std::vector<std::string>& argv) {
-  const Args args(argv, {{"path", true}, {"out", true}, {"config", true}, {"target", true}, {"target-label", true, true}});
+  const Args args(argv, {{"path", true}, {"out", true}, {"config", true}, {"target", true}, {"target-label", true, true},
+                         {"device", true}});
   if (args.positional().size() != 1) throw InputError("expected one PCD cloud (see pcavr probe --help)");
   if (!args.has("path")) throw InputError("--path HIP.csv is required");
   if (!args.has("out")) throw InputError("--out DIR is required");
@@ -48,6 +50,7 @@ int run_probe(const std::vector<std::string>& argv) {
 
   // Everything is read and checked before anything is written.
   const haptics::HapticsSettings settings = haptics::load_haptics_settings(config_file);
+  const op::DeviceSpec device = op::device_preset(args.value("device", "geomagic_touch"));
   std::size_t dropped = 0;
   const cloud::PointCloud cloud = cloud::read_pcd(cloud_file, &dropped);
   const sim::ToolPath path = sim::load_tool_path_csv(path_file);  // HIP path, cloud frame
@@ -72,6 +75,7 @@ int run_probe(const std::vector<std::string>& argv) {
   const long ticks = static_cast<long>(std::floor((path.t_s.back() - path.t_s.front()) / dt + 1e-9)) + 1;
   if (ticks > 100'000'000) throw InputError(path_file + ": path too long for tick_s = " + format_double(dt));
   haptics::ConstraintState state;
+  op::DeviceState device_state;
   haptics::TickOutput out;
   std::vector<double> tick_us;
   tick_us.reserve(static_cast<std::size_t>(ticks));
@@ -87,6 +91,7 @@ int run_probe(const std::vector<std::string>& argv) {
     const Vec3 hip = path.at(t);
     const auto t0 = std::chrono::steady_clock::now();
     haptics::tick(model, state, hip, out);
+    out.f_device_N = op::renderable_force(device, device_state, out.f_device_N, dt);  // what the device renders
     tick_us.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
     const double d = haptics::nearest_distance(model.index(), model.forbidden_mask(), out.proxy_m, r_tool);
     max_pen = std::max(max_pen, r_tool - std::min(d, r_tool));
@@ -142,7 +147,7 @@ int run_probe(const std::vector<std::string>& argv) {
 
 PCAVR_COMMAND("probe", "run the haptic constraint engine over a PCD cloud along a HIP path",
               "usage: pcavr probe CLOUD.pcd --path HIP.csv --out DIR [--config FILE] [--target x,y,z]\n"
-              "                  [--target-label N]...\n\n"
+              "                  [--target-label N]... [--device NAME]\n\n"
               "Runs the regional constraint (non-tunnelling proxy for the spherical tool) and the\n"
               "guidance constraint (LAFF or robot-centred PFF) at every haptic tick along the HIP path,\n"
               "in the cloud's own frame, and writes DIR/probe.csv (per tick: t, HIP, proxy, regional,\n"
@@ -156,7 +161,9 @@ PCAVR_COMMAND("probe", "run the haptic constraint engine over a PCD cloud along 
               "  --target x,y,z     attractive pole (m); default: centroid of the --target-label points\n"
               "  --target-label N   points with PCD label N are the target (repeatable); with a label\n"
               "                     field, label 0 is the table (forbidden, no obstacle) and every other\n"
-              "                     label one obstacle cluster; without one, every point is an obstacle",
+              "                     label one obstacle cluster; without one, every point is an obstacle\n"
+              "  --device NAME      haptic device whose peak and continuous ratings limit the total force\n"
+              "                     (geomagic_touch, the default, or phantom_desktop)",
               run_probe);
 
 }  // namespace

@@ -13,6 +13,7 @@
 #include "core/files.hpp"
 #include "core/rng.hpp"
 #include "estimation/render.hpp"
+#include "haptics/device_spec.hpp"
 #include "sim/arm_settings.hpp"
 #include "sim/ft_sensor.hpp"
 
@@ -142,6 +143,7 @@ ContactRun run_contact_scenario(const ContactScenario& sc) {
   // Raw values of the previous sample (the conditioned output refers to it).
   Row prev;
   bool have_prev = false;
+  const double device_peak_N = haptics::device_preset(sc.render.device).peak_force_N;  // the device renders no more
   for (long n = 0; n < steps; ++n) {
     const double t = n * dt;
     while (next_event < sc.events.size() && sc.events[next_event].t_s <= t + 1e-12)
@@ -203,7 +205,7 @@ ContactRun run_contact_scenario(const ContactScenario& sc) {
         prev.m[j].f_pred_N = estimation::mds_force_N(th[j], prev.phi);
         // Master side: m̂ẍ + b̂ẋ + k̂x on the master-side tool state, clamped to the device. With
         // zero delay (paper 001 section 5.3) the master-side virtual tool is where the slave's is.
-        const auto rf = estimation::render_contact_force(th[j], phi_master, sc.render.force_scale, sc.render.device_max_force_N);
+        const auto rf = estimation::render_contact_force(th[j], phi_master, sc.render.force_scale, device_peak_N);
         prev.m[j].f_render_N = rf.device_N / sc.render.force_scale;
         prev.m[j].render_clamped = rf.clamped;
       }

@@ -123,13 +123,13 @@ struct EstimatorSettings {
 // Master side: the contact felt through the device (paper 001: Geomagic Touch).
 struct RenderSettings {
   double force_scale = 0.05;     // device force = scale * contact force
-  double device_max_force_N = 3.3;  // Geomagic Touch peak force
+  std::string device = "geomagic_touch";  // device preset: its peak force bounds the rendered force
 
   template <class V>
   void visit(V& v) {
     using config::Range;
     v("force_scale", force_scale, "device force per contact force", Range{1e-6, 1e3});
-    v("device_max_force_N", device_max_force_N, "device force limit (N)", Range{0.0, 1e3});
+    v("device", device, "haptic device preset", config::Choices{{"geomagic_touch", "phantom_desktop"}});
   }
 };
 

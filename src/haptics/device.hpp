@@ -1,8 +1,9 @@
 #pragma once
-// Device output stage: the guidance force optionally smoothed (first-order low-pass plus a rate
-// limit; the paper names repulsive-force jitter as a limitation, paper 000 Fig. 15 f, h), the
-// regional constraint force passed through undelayed, the sum made finite and clamped to the
-// device's peak force and, on average, to its continuous force.
+// Device output stage of the engine: the guidance force optionally smoothed (first-order
+// low-pass plus a rate limit; the paper names repulsive-force jitter as a limitation, paper 000
+// Fig. 15 f, h), the regional constraint force passed through undelayed, the sum made finite.
+// The device's force limits are not applied here but by the device model (op::renderable_force),
+// once, where the force is rendered.
 #include <cstdint>
 
 #include "core/math.hpp"
@@ -13,9 +14,7 @@ namespace pcavr::haptics {
 struct DeviceState {
   bool started = false;
   Vec3 guidance_N = Vec3::Zero();   // smoothed guidance force
-  double mean_force_N = 0;          // running mean of |F| over continuous_time_constant_s
   std::uint64_t non_finite = 0;     // ticks whose input force was not finite (output zeroed)
-  std::uint64_t clamped = 0;        // ticks limited by the peak or continuous limit
 };
 
 // One tick: returns the force to command, newtons, device frame = cloud frame.

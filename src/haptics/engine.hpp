@@ -77,7 +77,7 @@ struct TickOutput {
   Vec3 f_regional_N = Vec3::Zero();    // eq. (17), undelayed
   Vec3 f_attractive_N = Vec3::Zero();  // A_F U'_att
   Vec3 f_repulsive_N = Vec3::Zero();   // A_F U'_rep
-  Vec3 f_device_N = Vec3::Zero();      // what the device is commanded (smoothed guidance, clamped)
+  Vec3 f_device_N = Vec3::Zero();      // what the device is commanded: regional + smoothed guidance (the device limits it)
   bool in_contact = false;
   int slide_iterations = 0;
   int predictions = 0;                 // LAFF predicted points that found a surface

@@ -12,8 +12,6 @@ void validate(const HapticsSettings& s, const std::string& where) {
   if (w.size() != 3) throw InputError(where + ": guidance.pff_region_weights: expected 3 numbers (inner, middle, outer)");
   for (double x : w)
     if (!std::isfinite(x) || x < 0) throw InputError(where + ": guidance.pff_region_weights: expected finite numbers >= 0");
-  if (s.device.continuous_force_N > s.device.peak_force_N)
-    throw InputError(where + ": device.continuous_force_N must not exceed device.peak_force_N");
 }
 
 HapticsSettings load_haptics_settings(const std::string& yaml_path) {

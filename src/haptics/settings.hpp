@@ -59,19 +59,16 @@ struct GuidanceSettings {
   }
 };
 
+// The engine's output stage smooths the guidance only; the device's force limits (peak and
+// continuous ratings) belong to the device model (op::DeviceSpec), applied once where the force
+// is rendered.
 struct DeviceSettings {
-  double peak_force_N = 3.3;                 // Geomagic Touch
-  double continuous_force_N = 0.88;          // Geomagic Touch
-  double continuous_time_constant_s = 1.0;   // averaging window of the continuous limit
   bool smoothing = true;                     // low-pass + rate-limit the guidance force only
   double guidance_time_constant_s = 0.02;
   double guidance_rate_limit_N_per_s = 40.0;
 
   template <class V>
   void visit(V& v) {
-    v("peak_force_N", peak_force_N, "device peak force (N)", config::Range{0.0, 100.0});
-    v("continuous_force_N", continuous_force_N, "device continuous force (N)", config::Range{0.0, 100.0});
-    v("continuous_time_constant_s", continuous_time_constant_s, "continuous-force averaging (s)", config::Range{1e-3, 100.0});
     v("smoothing", smoothing, "smooth the guidance force (not the regional constraint)");
     v("guidance_time_constant_s", guidance_time_constant_s, "guidance low-pass time constant (s)", config::Range{0.0, 1.0});
     v("guidance_rate_limit_N_per_s", guidance_rate_limit_N_per_s, "guidance rate limit (N/s)", config::Range{0.0, 1e6});

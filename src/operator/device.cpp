@@ -3,25 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/error.hpp"
 #include "core/thermal_limit.hpp"
 
 namespace pcavr::op {
-
-DeviceSpec device_preset(const std::string& name) {
-  DeviceSpec s;
-  if (name == "geomagic_touch") return s;
-  if (name == "phantom_desktop") {
-    s.name = name;
-    s.workspace_m = Vec3(0.160, 0.120, 0.120);
-    s.peak_force_N = 7.9;
-    s.continuous_force_N = 1.75;
-    s.position_resolution_m = 0.023e-3;
-    s.mass_kg = 0.075;
-    return s;
-  }
-  throw InputError("unknown device preset '" + name + "' (expected geomagic_touch or phantom_desktop)");
-}
 
 Vec3 renderable_force(const DeviceSpec& spec, DeviceState& s, const Vec3& f_cmd, double dt) {
   Vec3 f = f_cmd.allFinite() ? f_cmd : Vec3::Zero();
@@ -45,10 +29,8 @@ Vec3 measured_position(const DeviceSpec& spec, const DeviceState& s) {
   return (s.p_device_m / r).array().round().matrix() * r;
 }
 
-void step_device(const DeviceSpec& spec, DeviceState& s, const Vec3& f_hand, const Vec3& f_cmd, double dt,
-                 double hand_mass_kg) {
-  const Vec3 f_motor = renderable_force(spec, s, f_cmd, dt);
-  Vec3 f = (f_hand.allFinite() ? f_hand : Vec3::Zero()) + f_motor - spec.viscous_friction_Ns_per_m * s.v_device_m_per_s;
+void step_device(const DeviceSpec& spec, DeviceState& s, const Vec3& f_hand, double dt, double hand_mass_kg) {
+  Vec3 f = (f_hand.allFinite() ? f_hand : Vec3::Zero()) + s.f_rendered_device_N - spec.viscous_friction_Ns_per_m * s.v_device_m_per_s;
   const double speed = s.v_device_m_per_s.norm();
   if (speed > 1e-6) f -= spec.coulomb_friction_N * s.v_device_m_per_s / speed;
   const Vec3 half = 0.5 * spec.workspace_m;
@@ -61,8 +43,7 @@ void step_device(const DeviceSpec& spec, DeviceState& s, const Vec3& f_hand, con
   s.p_device_m += dt * s.v_device_m_per_s;
 }
 
-void drive_device(const DeviceSpec& spec, DeviceState& s, const Vec3& p_device_m, const Vec3& f_cmd, double dt) {
-  renderable_force(spec, s, f_cmd, dt);
+void drive_device(const DeviceSpec& spec, DeviceState& s, const Vec3& p_device_m, double dt) {
   const Vec3 half = 0.5 * spec.workspace_m;
   const Vec3 p = p_device_m.cwiseMax(-half).cwiseMin(half);
   s.v_device_m_per_s = (p - s.p_device_m) / dt;

@@ -7,47 +7,14 @@
 // operator, as the Phantom family reports it).
 #include <string>
 
-#include "core/config.hpp"
 #include "core/math.hpp"
+#include "haptics/device_spec.hpp"
 
 namespace pcavr::op {
 
-struct DeviceSpec {
-  std::string name = "geomagic_touch";
-  Vec3 workspace_m{0.160, 0.120, 0.070};    // full extents of the usable box
-  double peak_force_N = 3.3;                // short-term force limit
-  double continuous_force_N = 0.88;         // sustained force limit (RMS over thermal_tau_s)
-  double thermal_tau_s = 20.0;  // time constant of the RMS (motor heating) estimate: the
-                                // peak force lasts about 1.5 s before the continuous limit
-  double position_resolution_m = 0.055e-3;  // encoder resolution at the stylus
-  double rate_hz = 1000.0;                  // servo rate
-  double mass_kg = 0.045;                   // apparent mass at the stylus tip
-  double viscous_friction_Ns_per_m = 0.3;
-  double coulomb_friction_N = 0.04;
-  double wall_stiffness_N_per_m = 2000.0;   // mechanical end stops at the workspace box
-  double wall_damping_Ns_per_m = 30.0;      // ... and their damping
-
-  template <class V>
-  void visit(V& v) {
-    using config::Range;
-    v("name", name, "device name");
-    v("workspace_m", workspace_m, "workspace box, full extents (m)");
-    v("peak_force_N", peak_force_N, "peak force (N)", Range{0.01, 100.0});
-    v("continuous_force_N", continuous_force_N, "continuous force (N)", Range{0.01, 100.0});
-    v("thermal_tau_s", thermal_tau_s, "RMS window of the continuous limit (s)", Range{0.01, 600.0});
-    v("position_resolution_m", position_resolution_m, "encoder resolution (m)", Range{0.0, 0.01});
-    v("rate_hz", rate_hz, "servo rate (Hz)", Range{100.0, 10000.0});
-    v("mass_kg", mass_kg, "apparent mass (kg)", Range{0.001, 10.0});
-    v("viscous_friction_Ns_per_m", viscous_friction_Ns_per_m, "viscous friction (N s/m)", Range{0.0, 100.0});
-    v("coulomb_friction_N", coulomb_friction_N, "dry friction (N)", Range{0.0, 10.0});
-    v("wall_stiffness_N_per_m", wall_stiffness_N_per_m, "end-stop stiffness (N/m)", Range{1.0, 1e6});
-    v("wall_damping_Ns_per_m", wall_damping_Ns_per_m, "end-stop damping (N s/m)", Range{0.0, 1e4});
-  }
-};
-
-// Presets: "geomagic_touch" (Phantom Omni: 160 x 120 x 70 mm, 3.3 N peak, 0.88 N continuous)
-// and "phantom_desktop" (160 x 120 x 120 mm, 7.9 N, 1.75 N). Throws InputError for other names.
-DeviceSpec device_preset(const std::string& name);
+// The device's specification (haptics/device_spec.hpp: the one source of its force ratings).
+using haptics::DeviceSpec;
+using haptics::device_preset;
 
 // Mutable device state.
 struct DeviceState {
@@ -58,23 +25,21 @@ struct DeviceState {
   long clamped_steps = 0;                // steps in which the command exceeded what could be rendered
 };
 
-// The force the device can render for a command: finite, at most the peak force, and at most
-// the continuous force once the running RMS has reached it. Updates the RMS estimate.
+// The force the device renders for a command, from now until the next command: finite, at most
+// the peak force, and at most the continuous force once the running RMS has reached it. Updates
+// the RMS estimate and f_rendered_device_N. This is the only place the device's ratings apply.
 Vec3 renderable_force(const DeviceSpec& spec, DeviceState& s, const Vec3& f_cmd_device_N, double dt_s);
 
 // Encoder reading of the stylus position (quantised to the resolution).
 Vec3 measured_position(const DeviceSpec& spec, const DeviceState& s);
 
-// One servo step of the device mechanics: the hand's force and the rendered motor force move
-// the stylus mass (plus the mass of the hand holding it) against friction and the workspace end
-// stops (semi-implicit Euler).
-void step_device(const DeviceSpec& spec, DeviceState& s, const Vec3& f_hand_device_N, const Vec3& f_cmd_device_N,
-                 double dt_s, double hand_mass_kg = 0.0);
+// One servo step of the device mechanics: the hand's force and the rendered motor force
+// (f_rendered_device_N, renderable_force()) move the stylus mass (plus the mass of the hand
+// holding it) against friction and the workspace end stops (semi-implicit Euler).
+void step_device(const DeviceSpec& spec, DeviceState& s, const Vec3& f_hand_device_N, double dt_s, double hand_mass_kg = 0.0);
 
 // A position-driven stylus (scripted or replayed operators hold it rigidly): the stylus goes
-// where the script says, clipped to the workspace; the rendered force is still computed (what
-// a rigid hand would feel).
-void drive_device(const DeviceSpec& spec, DeviceState& s, const Vec3& p_device_m, const Vec3& f_cmd_device_N,
-                  double dt_s);
+// where the script says, clipped to the workspace; the rendered force is what a rigid hand feels.
+void drive_device(const DeviceSpec& spec, DeviceState& s, const Vec3& p_device_m, double dt_s);
 
 }  // namespace pcavr::op

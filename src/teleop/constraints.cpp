@@ -4,12 +4,8 @@ namespace pcavr::teleop {
 
 ConstraintsModel make_constraints_model(const Scenario& sc) { return ConstraintsModel{sc.environment == Environment::kII}; }
 
-ConstraintsState make_constraints_state(const Scenario& sc, const SceneCloud& cloud, double device_peak_force_N,
-                                        double device_continuous_force_N) {
-  haptics::HapticsSettings hs = sc.haptics;
-  hs.device.peak_force_N = device_peak_force_N;  // the engine clamps to the device in use
-  hs.device.continuous_force_N = device_continuous_force_N;
-  ConstraintsState s{haptics::ConstraintModel(hs, sc.file), {}};
+ConstraintsState make_constraints_state(const Scenario& sc, const SceneCloud& cloud) {
+  ConstraintsState s{haptics::ConstraintModel(sc.haptics, sc.file), {}};
   update_constraints(s, cloud);
   return s;
 }

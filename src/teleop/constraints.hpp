@@ -18,10 +18,8 @@ struct ConstraintsState {
 };
 
 ConstraintsModel make_constraints_model(const Scenario& sc);
-// The engine with the scenario's settings (its device limits those of `device_peak_force_N`,
-// `device_continuous_force_N`), indexed on `cloud`.
-ConstraintsState make_constraints_state(const Scenario& sc, const SceneCloud& cloud, double device_peak_force_N,
-                                        double device_continuous_force_N);
+// The engine with the scenario's settings, indexed on `cloud`.
+ConstraintsState make_constraints_state(const Scenario& sc, const SceneCloud& cloud);
 
 // One tick at the HIP (base frame).
 haptics::TickOutput constraints_step(const ConstraintsModel& model, ConstraintsState& state, const Vec3& hip_base_m);

@@ -53,8 +53,7 @@ Loop make_loop(const Scenario& sc, const RunOptions& opt) {
   std::unique_ptr<Task> task = make_task(sc, world, target_goal, m.master.device.peak_force_N);
   m.sensing = make_sensing_model(sc, dt, task->goal_m());
   SensingState sensing = make_sensing_state(sc, m.sensing, world, task->unforbidden_bodies());
-  ConstraintsState constraints =
-      make_constraints_state(sc, sensing.cloud, m.master.device.peak_force_N, m.master.device.continuous_force_N);
+  ConstraintsState constraints = make_constraints_state(sc, sensing.cloud);
   RecordingState recording = make_recording_state(m.recording, world, opt.video_path, m.ticks);
   MasterState master = make_master_state(sc, m.master, world, m.start_m);
   MetricsState metrics = make_metrics_state(m.start_m);
@@ -82,7 +81,7 @@ void step(const LoopModel& m, LoopState& s) {
   const Vec3 ree = slave_begin(s.slave);
   if (sensing_step(m.sensing, s.sensing, world, s.tick)) update_constraints(s.constraints, s.sensing.cloud);
   const bool rendering = s.task->render_contact(world, master.hip_base_m, out);
-  command_force(s.master, out.f_device_N);
+  out.f_device_N = command_force(m.master, s.master, out.f_device_N);  // what the device renders
   const SlaveOutput slave = slave_end(m.slave, s.slave, s.task->slave_route(out.proxy_m));
   s.task->observe(t, ree, out.proxy_m, rendering);
   metrics_step(s.metrics, {ree, out.proxy_m, slave.target_m, out.f_device_N, s.constraints.tick.device.guidance_N, rendering});

@@ -55,14 +55,16 @@ MasterOutput master_step(const MasterModel& model, MasterState& s, const MasterI
   view.p_ree_base_m = in.p_ree_base_m;
   view.p_target_base_m = in.p_target_base_m;
   const op::OperatorAction a = s.oper->act(view);
-  if (a.position_driven) op::drive_device(model.device, s.device, a.p_device_m, s.f_cmd_device_N, model.dt_s);
-  else op::step_device(model.device, s.device, a.f_hand_device_N, s.f_cmd_device_N, model.dt_s, a.hand_mass_kg);
+  if (a.position_driven) op::drive_device(model.device, s.device, a.p_device_m, model.dt_s);
+  else op::step_device(model.device, s.device, a.f_hand_device_N, model.dt_s, a.hand_mass_kg);
 
   const Vec3 p_encoder_m = op::measured_position(model.device, s.device);  // device frame, encoder resolution
   s.mapping->set_clutch(a.clutch, p_encoder_m);                             // re-indexes on release
   return MasterOutput{s.mapping->robot_position_m(p_encoder_m), a.done};
 }
 
-void command_force(MasterState& s, const Vec3& f_base_N) { s.f_cmd_device_N = s.mapping->to_device(f_base_N); }
+Vec3 command_force(const MasterModel& model, MasterState& s, const Vec3& f_base_N) {
+  return s.mapping->to_base(op::renderable_force(model.device, s.device, s.mapping->to_device(f_base_N), model.dt_s));
+}
 
 }  // namespace pcavr::teleop

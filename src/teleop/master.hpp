@@ -23,7 +23,6 @@ struct MasterState {
   std::unique_ptr<op::MasterSlaveMapping> mapping;  // the operators hold a reference to it
   std::unique_ptr<op::Operator> oper;
   op::DeviceState device;
-  Vec3 f_cmd_device_N = Vec3::Zero();  // force commanded for the next device step (device frame)
 };
 
 struct MasterInput {
@@ -44,7 +43,8 @@ MasterState make_master_state(const Scenario& sc, const MasterModel& model, cons
 
 // One tick: the operator acts, the device steps, the encoder reading maps to the HIP.
 MasterOutput master_step(const MasterModel& model, MasterState& state, const MasterInput& in);
-// The force to render on the device's next step (base frame, N).
-void command_force(MasterState& state, const Vec3& f_base_N);
+// Commands a force (base frame, N) for the device's next step; returns what the device renders
+// of it (base frame, N): finite, within its peak and continuous ratings (op::renderable_force).
+Vec3 command_force(const MasterModel& model, MasterState& state, const Vec3& f_base_N);
 
 }  // namespace pcavr::teleop

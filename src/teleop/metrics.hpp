@@ -16,7 +16,7 @@ struct RunMetrics {
   int collisions = 0;               // collision events of the tool (probe), the task's target excluded
   double max_penetration_m = 0;     // deepest MuJoCo penetration in those events
   int link_collisions = 0;          // collision events of the other arm links (wrist, sensor, ...)
-  double max_force_N = 0;           // largest device force commanded
+  double max_force_N = 0;           // largest force the device rendered
   double path_length_m = 0;         // slave tool centre
   double max_tracking_error_m = 0;  // slave tool centre to the target the path follower gave the arm
   double max_slave_lag_m = 0;       // slave tool centre to the newest proxy (the route it still has to go)
@@ -39,17 +39,18 @@ struct RunMetrics {
 
 // One tick's signals, as metrics see them (base frame, m, N).
 struct MetricsInput {
-  Vec3 ree_m, proxy_m;           // slave tool centre (before this tick's integration), proxy
-  Vec3 slave_target_m;           // what the controller was given this tick
-  Vec3 f_device_N;               // the force commanded to the device
-  Vec3 guidance_N;               // the guidance force the device stage rendered (smoothed, before the clamp)
+  Vec3 ree_m = Vec3::Zero();            // slave tool centre (before this tick's integration)
+  Vec3 proxy_m = Vec3::Zero();
+  Vec3 slave_target_m = Vec3::Zero();   // what the controller was given this tick
+  Vec3 f_device_N = Vec3::Zero();       // the force the device renders
+  Vec3 guidance_N = Vec3::Zero();       // the guidance force of the engine's output stage (smoothed)
   bool rendering_contact = false;  // a task's rendered contact replaced the constraints' force
 };
 
 struct MetricsState {
   RunMetrics m;
   long ticks = 0;
-  Vec3 prev_ree_m, prev_slave_target_m, prev_guidance_N = Vec3::Zero();
+  Vec3 prev_ree_m = Vec3::Zero(), prev_slave_target_m = Vec3::Zero(), prev_guidance_N = Vec3::Zero();
   double jitter_sq_N2 = 0;
 };
 

@@ -5,8 +5,10 @@
 
 namespace pcavr::teleop {
 
-PressContact::PressContact(sim::World& world, const PressSettings& s, std::uint64_t seed, double dt_s)
+PressContact::PressContact(sim::World& world, const PressSettings& s, double device_peak_force_N, std::uint64_t seed,
+                           double dt_s)
     : s_(s),
+      device_peak_force_N_(device_peak_force_N),
       cell_(std::make_unique<contact::ContactCell>(world)),
       onset_(s.measurement.onset_force_N, s.measurement.onset_samples, s.measurement.touch_force_N),
       slave_(s.measurement.filter_cutoff_hz, 1.0 / dt_s),
@@ -42,7 +44,7 @@ PressTick PressContact::step(sim::World& world, const Vec3& hip) {
   // Master side: the same MDS law on the HIP's own depth below the onset height.
   const contact::Conditioned mstate = master_.step(onset_.z0_m() - hip.z(), 0.0);
   if (out.in_contact && mstate.valid && mstate.phi.z() > 0) {
-    const auto rf = estimation::render_contact_force(out.theta_hat, mstate.phi, s_.force_scale, s_.device_max_force_N);
+    const auto rf = estimation::render_contact_force(out.theta_hat, mstate.phi, s_.force_scale, device_peak_force_N_);
     out.f_rendered_N = rf.contact_N;
     out.f_device_base_N = Vec3(0, 0, std::max(0.0, rf.device_N));  // the plate pushes up
   }

@@ -25,7 +25,9 @@ struct PressTick {
 
 class PressContact {
  public:
-  PressContact(sim::World& world, const PressSettings& s, std::uint64_t seed, double dt_s);
+  // `device_peak_force_N`: the rendered contact force is clamped to the device's peak (its
+  // DeviceSpec), in contact units scaled by force_scale.
+  PressContact(sim::World& world, const PressSettings& s, double device_peak_force_N, std::uint64_t seed, double dt_s);
   // Call after World::begin_step() (contacts and sensors of the current state), with this
   // tick's HIP; `z_enc` from the encoders is read inside.
   PressTick step(sim::World& world, const Vec3& hip_base_m);
@@ -34,6 +36,7 @@ class PressContact {
 
  private:
   PressSettings s_;
+  double device_peak_force_N_;
   std::unique_ptr<contact::ContactCell> cell_;
   contact::OnsetDetector onset_;
   contact::SignalConditioner slave_, master_;

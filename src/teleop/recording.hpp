@@ -16,8 +16,10 @@ class RunVideo;
 // One row of trajectory.csv (base frame, metres, newtons).
 struct TickRecord {
   double t_s = 0;
-  Vec3 hip_m, proxy_m, ree_m;
-  Vec3 f_regional_N, f_attractive_N, f_repulsive_N, f_device_N, f_contact_N;
+  Vec3 hip_m = Vec3::Zero(), proxy_m = Vec3::Zero(), ree_m = Vec3::Zero();
+  Vec3 f_regional_N = Vec3::Zero(), f_attractive_N = Vec3::Zero(), f_repulsive_N = Vec3::Zero();
+  Vec3 f_device_N = Vec3::Zero();   // what the device renders
+  Vec3 f_contact_N = Vec3::Zero();  // the task target's contact force on the arm
   bool in_contact = false;  // the constraint engine holds the proxy on a surface
   bool collision = false;   // the slave arm touches the environment (MuJoCo contact)
 };

@@ -113,7 +113,6 @@ struct PressSettings {
   estimation::AffrlsSettings affrls;
   double press_depth_m = 0.01;       // the operator aims this far below the plate's surface
   double force_scale = 0.1;          // device N per contact N (a 30 N press feels like 3 N)
-  double device_max_force_N = 3.3;   // set from the device preset at run time
 
   template <class V>
   void visit(V& v) {

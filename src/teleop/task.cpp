@@ -75,8 +75,9 @@ class FreeTask : public ReachTask {
 class PressTask : public Task {
  public:
   PressTask(const Vec3& goal_m, const Scenario& sc, sim::World& world, double device_peak_force_N)
-      : Task(goal_m, sc.task), target_(sc.task.target), contact_(world, press_settings(sc, device_peak_force_N),
-                                                                 static_cast<std::uint64_t>(sc.seed), world.timestep_s()),
+      : Task(goal_m, sc.task),
+        target_(sc.task.target),
+        contact_(world, sc.press, device_peak_force_N, static_cast<std::uint64_t>(sc.seed), world.timestep_s()),
         dt_s_(world.timestep_s()) {}
 
   std::vector<std::string> unforbidden_bodies() const override { return {target_}; }
@@ -113,12 +114,6 @@ class PressTask : public Task {
   double slave_distance_m(const Vec3&, bool rendering) const override { return rendering ? 0.0 : 1e9; }
 
  private:
-  static PressSettings press_settings(const Scenario& sc, double device_peak_force_N) {
-    PressSettings ps = sc.press;
-    ps.device_max_force_N = device_peak_force_N;
-    return ps;
-  }
-
   std::string target_;
   PressContact contact_;
   double dt_s_;

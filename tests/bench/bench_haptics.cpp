@@ -38,7 +38,7 @@ const cloud::PointCloud& table_cloud(int points) {
 haptics::HapticsSettings settings_for(const std::string& backend) {
   haptics::HapticsSettings s;
   s.index.backend = backend;
-  s.guidance.method = GuidanceMethod::kLaff;
+  s.guidance.method = haptics::GuidanceMethod::kLaff;
   s.guidance.prediction_steps = 5;
   // Exploration only (defaults are the figures reported): cell size and guidance method.
   if (const char* c = std::getenv("PCAVR_BENCH_CELL_M")) s.index.cell_size_m = std::atof(c);

@@ -9,33 +9,12 @@
 namespace pcavr::haptics {
 namespace {
 
-TEST(Device, OutputIsClampedToThePeakForce) {
+TEST(Device, TheOutputIsNotLimitedHereTheDeviceModelLimitsIt) {
   DeviceSettings s;
   s.smoothing = false;
   DeviceState st;
-  const Vec3 f = device_output(s, st, Vec3(10, 0, 0), Vec3(0, 0, 0), 0.001);
-  EXPECT_NEAR(f.norm(), 3.3, 1e-12);
-  EXPECT_NEAR(f.x(), 3.3, 1e-12);
-  EXPECT_EQ(st.clamped, 1u);
-}
-
-TEST(Device, SustainedForceFallsBackToTheContinuousRating) {
-  DeviceSettings s;
-  DeviceState st;
-  Vec3 f;
-  for (int k = 0; k < 300; ++k) f = device_output(s, st, Vec3(0, 0, 2.0), Vec3::Zero(), 0.001);
-  EXPECT_NEAR(f.z(), 2.0, 1e-12);  // 0.3 s at 2 N: running mean 2(1 - e^-0.3) = 0.52 N < 0.88 N
-  double max_step = 0;
-  for (int k = 0; k < 5000; ++k) {
-    const Vec3 prev = f;
-    f = device_output(s, st, Vec3(0, 0, 2.0), Vec3::Zero(), 0.001);
-    max_step = std::max(max_step, (f - prev).norm());
-  }
-  EXPECT_NEAR(f.z(), 0.88, 0.005);  // settled at the continuous rating
-  EXPECT_LT(max_step, 0.02);         // and got there without a jump: the limit follows the thermal state
-  for (int k = 0; k < 3000; ++k) f = device_output(s, st, Vec3(0, 0, 0.5), Vec3::Zero(), 0.001);
-  for (int k = 0; k < 10; ++k) f = device_output(s, st, Vec3(0, 0, 2.0), Vec3::Zero(), 0.001);
-  EXPECT_NEAR(f.z(), 2.0, 1e-12);  // recovered: peak available again
+  const Vec3 f = device_output(s, st, Vec3(10, 0, 0), Vec3(0, 2, 0), 0.001);
+  EXPECT_EQ(f, Vec3(10, 2, 0));  // op::renderable_force applies the peak and continuous ratings
 }
 
 TEST(Device, NonFiniteInputGivesZeroNotNaN) {

@@ -66,7 +66,6 @@ void run_ticks(const cloud::PointCloud& c, const std::vector<Vec3>& hips) {
       ASSERT_TRUE(out.f_device_N.allFinite()) << config::name_of(method);
       ASSERT_TRUE(out.f_regional_N.allFinite()) << config::name_of(method);
       ASSERT_TRUE(out.f_repulsive_N.allFinite()) << config::name_of(method);
-      ASSERT_LE(out.f_device_N.norm(), s.device.peak_force_N + 1e-12);
     }
   }
 }

@@ -111,10 +111,9 @@ TEST(Proxy, PressingOnAPlaneHoldsTheProxyAtTheOffsetAndPushesBack) {
   EXPECT_TRUE(out.in_contact);
   // eq. (17): K (proxy - HIP), the HIP 21 mm below the proxy
   EXPECT_NEAR(out.f_regional_N.z(), s.regional.stiffness_N_per_m * (out.proxy_m.z() + 0.01), 0.05);
-  // Held 0.44 s above the peak: the thermal limit has come down from the peak most of the way to
-  // the continuous rating (core/thermal_limit.hpp), never below it.
-  EXPECT_GE(out.f_device_N.norm(), s.device.continuous_force_N - 1e-9);
-  EXPECT_LT(out.f_device_N.norm(), s.device.continuous_force_N + 0.25);
+  // Without guidance the device is commanded the regional force as it is (the device model
+  // limits it, op::renderable_force).
+  EXPECT_EQ(out.f_device_N, out.f_regional_N);
 }
 
 TEST(Proxy, AFastHipDoesNotTunnelThroughAThinWall) {

@@ -56,7 +56,7 @@ TEST(HapticsSettings, BadFilesAreInputErrorsNamingTheKey) {
   expect_error("regional:\n  stiffness_N_per_m: -5\n", "stiffness_N_per_m");
   expect_error("guidance:\n  method: potential\n", "method");
   expect_error("guidance:\n  pff_region_weights: [1, 2]\n", "pff_region_weights");
-  expect_error("device:\n  continuous_force_N: 5\n", "continuous_force_N");
+  expect_error("device:\n  peak_force_N: 5\n", "peak_force_N");  // the device preset's, not the engine's
   expect_error("index:\n  backend: flann\n", "backend");
   expect_error("tick_s: .nan\n", "tick_s");
   EXPECT_THROW(load_haptics_settings("config/does_not_exist.yaml"), InputError);

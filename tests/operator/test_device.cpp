@@ -58,7 +58,7 @@ TEST(Device, EncoderReadingIsQuantised) {
 TEST(Device, HandForceMovesTheStylusAndTheWorkspaceStopsIt) {
   DeviceSpec spec;
   DeviceState s;
-  for (int i = 0; i < 3000; ++i) step_device(spec, s, Vec3(2.0, 0, 0), Vec3::Zero(), 0.001, 0.3);
+  for (int i = 0; i < 3000; ++i) step_device(spec, s, Vec3(2.0, 0, 0), 0.001, 0.3);
   // 2 N against 2000 N/m end stops: it rests 1 mm past the 80 mm half-width.
   EXPECT_NEAR(s.p_device_m.x(), 0.080 + 2.0 / spec.wall_stiffness_N_per_m, 2e-4);
 }
@@ -66,7 +66,7 @@ TEST(Device, HandForceMovesTheStylusAndTheWorkspaceStopsIt) {
 TEST(Device, DrivenStylusIsClippedToTheWorkspace) {
   DeviceSpec spec;
   DeviceState s;
-  drive_device(spec, s, Vec3(0.5, 0, -0.5), Vec3::Zero(), 0.001);
+  drive_device(spec, s, Vec3(0.5, 0, -0.5), 0.001);
   EXPECT_DOUBLE_EQ(s.p_device_m.x(), 0.080);
   EXPECT_DOUBLE_EQ(s.p_device_m.z(), -0.035);
 }

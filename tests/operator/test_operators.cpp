@@ -33,7 +33,8 @@ Result run_ideal(const OperatorProfile& prof, std::uint64_t seed, const Vec3& ta
     v.p_ree_base_m = map.robot_position_m(v.p_device_m);
     v.p_target_base_m = target;
     const OperatorAction a = op.act(v);
-    step_device(dev, ds, a.f_hand_device_N, push, 0.001, a.hand_mass_kg);
+    renderable_force(dev, ds, push, 0.001);
+    step_device(dev, ds, a.f_hand_device_N, 0.001, a.hand_mass_kg);
     if (k % 10 == 0) r.route.push_back(v.p_ree_base_m);
     if (r.time_s < 0 && (v.p_ree_base_m - target).norm() < 0.02 && a.done) r.time_s = v.t_s;
   }

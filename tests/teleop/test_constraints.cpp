@@ -17,7 +17,7 @@ TEST(ConstraintsStep, EnvironmentIPassesTheHipThrough) {
   Scenario sc = load_scenario("config/scenarios/paper000_T1_env1.yaml");
   const ConstraintsModel model = make_constraints_model(sc);
   EXPECT_FALSE(model.enabled);
-  ConstraintsState s = make_constraints_state(sc, plane_cloud(), 3.3, 0.88);
+  ConstraintsState s = make_constraints_state(sc, plane_cloud());
   const haptics::TickOutput out = constraints_step(model, s, Vec3(0, 0, -0.05));
   EXPECT_EQ(out.proxy_m, Vec3(0, 0, -0.05));
   EXPECT_EQ(out.f_device_N, Vec3::Zero());
@@ -26,7 +26,7 @@ TEST(ConstraintsStep, EnvironmentIPassesTheHipThrough) {
 TEST(ConstraintsStep, AHipPressedIntoThePlaneLeavesTheProxyOnItAndPushesBack) {
   Scenario sc = load_scenario("config/scenarios/paper000_T1_env2.yaml", {"constraints.method=none"});
   const ConstraintsModel model = make_constraints_model(sc);
-  ConstraintsState s = make_constraints_state(sc, plane_cloud(), 3.3, 0.88);
+  ConstraintsState s = make_constraints_state(sc, plane_cloud());
   const auto& R = sc.haptics.regional;
   haptics::TickOutput out;
   for (int k = 0; k <= 400; ++k) out = constraints_step(model, s, Vec3(0, 0, std::max(-0.002, 0.03 - 0.0001 * k)));
@@ -37,13 +37,13 @@ TEST(ConstraintsStep, AHipPressedIntoThePlaneLeavesTheProxyOnItAndPushesBack) {
   EXPECT_NEAR(out.proxy_m.head<2>().norm(), 0.0, 1e-9);
   // Paper 000 eq. 17 at rest: K (proxy - HIP).
   EXPECT_NEAR(out.f_regional_N.z(), R.stiffness_N_per_m * (out.proxy_m.z() + 0.002), 1e-6);
-  EXPECT_NEAR(out.f_device_N.z(), std::min(3.3, out.f_regional_N.z()), 0.05);
+  EXPECT_EQ(out.f_device_N, out.f_regional_N);  // no guidance; the device model limits it
 }
 
 TEST(ConstraintsStep, ANewCloudIsWhatTheNextTickSees) {
   Scenario sc = load_scenario("config/scenarios/paper000_T1_env2.yaml", {"constraints.method=none"});
   const ConstraintsModel model = make_constraints_model(sc);
-  ConstraintsState s = make_constraints_state(sc, SceneCloud{}, 3.3, 0.88);
+  ConstraintsState s = make_constraints_state(sc, SceneCloud{});
   EXPECT_FALSE(constraints_step(model, s, Vec3(0, 0, 0.005)).in_contact);  // nothing there yet
   update_constraints(s, plane_cloud());
   const haptics::TickOutput out = constraints_step(model, s, Vec3(0, 0, 0.005));

@@ -36,18 +36,19 @@ TEST(MasterStep, TheCommandedForceReachesTheDeviceOnTheNextStepInTheDeviceFrame)
   m.state.oper = std::make_unique<op::ScriptedOperator>(op::timed_by_speed({Vec3::Zero()}, 0.1), op::PathFrame::kDevice,
                                                         *m.state.mapping);
   const Vec3 f_base(0.0, 0.0, 1.5);  // up in the base frame
-  command_force(m.state, f_base);
+  EXPECT_LT((command_force(m.model, m.state, f_base) - f_base).norm(), 1e-12);
   master_step(m.model, m.state, {0.0, Vec3::Zero(), Vec3::Zero()});
   // Base z is the device's y (up) under the default mapping.
   EXPECT_LT((m.state.device.f_rendered_device_N - Vec3(0, 1.5, 0)).norm(), 1e-12);
 }
 
-TEST(MasterStep, NoMoreThanThePeakForceIsRendered) {
+TEST(MasterStep, NoMoreThanThePeakForceIsRenderedAndRecorded) {
   Master m(Vec3::Zero());
   m.state.oper = std::make_unique<op::ScriptedOperator>(op::timed_by_speed({Vec3::Zero()}, 0.1), op::PathFrame::kDevice,
                                                         *m.state.mapping);
-  command_force(m.state, Vec3(0, 0, 50.0));
-  master_step(m.model, m.state, {0.0, Vec3::Zero(), Vec3::Zero()});
+  const Vec3 rendered = command_force(m.model, m.state, Vec3(0, 0, 50.0));
+  EXPECT_NEAR(rendered.norm(), m.model.device.peak_force_N, 1e-12);
+  EXPECT_NEAR(rendered.normalized().z(), 1.0, 1e-12);
   EXPECT_NEAR(m.state.device.f_rendered_device_N.norm(), m.model.device.peak_force_N, 1e-12);
 }
 
