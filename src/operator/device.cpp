@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/low_pass.hpp"
 #include "core/thermal_limit.hpp"
 
 namespace pcavr::op {
@@ -17,8 +18,7 @@ Vec3 renderable_force(const DeviceSpec& spec, DeviceState& s, const Vec3& f_cmd,
     f *= limit / n;
     ++s.clamped_steps;
   }
-  const double a = std::min(1.0, dt / spec.thermal_tau_s);
-  s.mean_sq_force_N2 += a * (f.squaredNorm() - s.mean_sq_force_N2);
+  s.mean_sq_force_N2 = low_pass_step(s.mean_sq_force_N2, f.squaredNorm(), low_pass_gain(dt, spec.thermal_tau_s));
   s.f_rendered_device_N = f;
   return f;
 }

@@ -82,7 +82,7 @@ void step(const LoopModel& m, LoopState& s) {
   if (sensing_step(m.sensing, s.sensing, world, s.tick)) update_constraints(s.constraints, s.sensing.cloud);
   const bool rendering = s.task->render_contact(world, master.hip_base_m, out);
   out.f_device_N = command_force(m.master, s.master, out.f_device_N);  // what the device renders
-  const SlaveOutput slave = slave_end(m.slave, s.slave, s.task->slave_route(out.proxy_m));
+  const SlaveOutput slave = slave_end(m.slave, s.slave, out.proxy_m);
   s.task->observe(t, ree, out.proxy_m, rendering);
   metrics_step(s.metrics, {ree, out.proxy_m, slave.target_m, out.f_device_N, s.constraints.tick.device.guidance_N, rendering});
   const TickRecord row{t, master.hip_base_m, out.proxy_m, ree, out.f_regional_N, out.f_attractive_N, out.f_repulsive_N,

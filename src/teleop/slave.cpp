@@ -8,6 +8,11 @@
 
 namespace pcavr::teleop {
 
+namespace {
+constexpr double kContactRouteTau_s = 0.03;  // route low-pass while the arm touches the environment
+constexpr double kFeedForwardTau_s = 0.01;   // velocity feed-forward low-pass
+}  // namespace
+
 std::unique_ptr<sim::Rig> load_rig(const Scenario& sc) {
   auto rig = std::make_unique<sim::Rig>(resolve_data_path(sc.scene).string(), resolve_data_path(sc.arm).string());
   const double dt = rig->world().timestep_s();
@@ -24,7 +29,7 @@ SlaveModel make_slave_model(const Scenario& sc, const sim::Rig& rig, const Quat&
 SlaveState make_slave_state(const Scenario& sc, std::unique_ptr<sim::Rig> rig) {
   const Vec3 start = rig->world().tcp_position_m();
   const double max_speed = rig->arm().controller.max_tool_speed_m_per_s;
-  return SlaveState{std::move(rig), PathFollower(start, max_speed, sc.slave_max_lag_m), Vec3::Zero()};
+  return SlaveState{std::move(rig), PathFollower(start, max_speed, sc.slave_max_lag_m), start, Vec3::Zero()};
 }
 
 Vec3 slave_begin(SlaveState& s) {
@@ -35,15 +40,17 @@ Vec3 slave_begin(SlaveState& s) {
 SlaveOutput slave_end(const SlaveModel& model, SlaveState& s, const Vec3& route_base_m) {
   sim::World& world = s.rig->world();
   sim::ArmController& ctl = s.rig->controller();
-  s.follower.push(route_base_m);
+  // In contact the arm follows a smoothed route; in free space the route as it is, whose corners
+  // go around the obstacles.
+  const bool touching = s.rig->contacts().in_contact();
+  s.route_m = touching ? low_pass_step(s.route_m, route_base_m, low_pass_gain(model.dt_s, kContactRouteTau_s)) : route_base_m;
+  s.follower.push(s.route_m);
   Vec3 v_follow;
   // The lag is judged on the controller's reference, which is what joint limits slow down.
   SlaveOutput out;
   out.target_m = s.follower.advance(ctl.reference_tcp_m(), model.dt_s, &v_follow);
   ctl.set_target(out.target_m, model.q_tool);
-  // The route moves in encoder steps (0.055 mm x K at the stylus): low-pass the velocity
-  // feed-forward (10 ms) so a step does not become a velocity spike the arm hammers with.
-  s.v_ff_m_per_s = low_pass_step(s.v_ff_m_per_s, v_follow, low_pass_gain(model.dt_s, 0.01));
+  s.v_ff_m_per_s = low_pass_step(s.v_ff_m_per_s, v_follow, low_pass_gain(model.dt_s, kFeedForwardTau_s));
   ctl.set_target_velocity(s.v_ff_m_per_s);
   ctl.update(world);
   world.end_step();

@@ -20,6 +20,7 @@ struct SlaveModel {
 struct SlaveState {
   std::unique_ptr<sim::Rig> rig;  // world, arm controller, contact monitor
   PathFollower follower;
+  Vec3 route_m = Vec3::Zero();       // the route point given to the follower (low-passed in contact)
   Vec3 v_ff_m_per_s = Vec3::Zero();  // low-passed velocity feed-forward (base frame)
 };
 
@@ -35,7 +36,11 @@ SlaveState make_slave_state(const Scenario& sc, std::unique_ptr<sim::Rig> rig);
 
 // Kinematics and contacts of the current state; returns the slave tool centre (base frame, m).
 Vec3 slave_begin(SlaveState& state);
-// The route point of this tick -> follower -> controller -> integration -> contact bookkeeping.
+// The route point of this tick (the proxy) -> follower -> controller -> integration -> contact
+// bookkeeping. The route moves in encoder steps (0.055 mm x K at the stylus): while the arm
+// touches anything, the follower is given the route through a 30 ms low-pass, and its velocity
+// feed-forward always goes through a 10 ms one, so that a step commanded to a stiff arm against
+// a stiff contact does not make it hammer.
 SlaveOutput slave_end(const SlaveModel& model, SlaveState& state, const Vec3& route_base_m);
 
 }  // namespace pcavr::teleop

@@ -4,7 +4,6 @@
 #include <cmath>
 
 #include "core/error.hpp"
-#include "core/low_pass.hpp"
 #include "teleop/metrics.hpp"
 #include "teleop/press_contact.hpp"
 
@@ -56,7 +55,6 @@ class ReachTask : public Task {
  public:
   ReachTask(const Vec3& goal_m, const TaskSettings& s) : Task(goal_m, s) {}
   bool render_contact(sim::World&, const Vec3&, haptics::TickOutput&) override { return false; }
-  Vec3 slave_route(const Vec3& proxy_base_m) override { return proxy_base_m; }
   bool finished(bool operator_done) const override { return reached_s() >= 0 && operator_done; }
 
  protected:
@@ -77,8 +75,7 @@ class PressTask : public Task {
   PressTask(const Vec3& goal_m, const Scenario& sc, sim::World& world, double device_peak_force_N)
       : Task(goal_m, sc.task),
         target_(sc.task.target),
-        contact_(world, sc.press, device_peak_force_N, static_cast<std::uint64_t>(sc.seed), world.timestep_s()),
-        dt_s_(world.timestep_s()) {}
+        contact_(world, sc.press, device_peak_force_N, static_cast<std::uint64_t>(sc.seed), world.timestep_s()) {}
 
   std::vector<std::string> unforbidden_bodies() const override { return {target_}; }
 
@@ -91,14 +88,6 @@ class PressTask : public Task {
     ++rendered_ticks_;
     k_hat_N_per_m_ = pt.theta_hat.z();
     return true;
-  }
-
-  // In a press contact the route is the HIP's depth, which moves in encoder steps (0.055 mm x
-  // K): a step commanded to a stiff arm against a stiff contact makes the tool hammer the plate,
-  // so after onset the slave takes it through a 30 ms low-pass (no obstacle corners to cut).
-  Vec3 slave_route(const Vec3& proxy_base_m) override {
-    route_m_ = contact_.onset_s() >= 0 ? low_pass_step(route_m_, proxy_base_m, low_pass_gain(dt_s_, 0.03)) : proxy_base_m;
-    return route_m_;
   }
 
   bool finished(bool operator_done) const override { return reached_s() >= 0 && operator_done; }
@@ -116,8 +105,6 @@ class PressTask : public Task {
  private:
   std::string target_;
   PressContact contact_;
-  double dt_s_;
-  Vec3 route_m_ = Vec3::Zero();
   double error_sq_N2_ = 0;
   long rendered_ticks_ = 0;
   double k_hat_N_per_m_ = 0;

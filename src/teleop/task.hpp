@@ -35,8 +35,6 @@ class Task {
   // After World::begin_step(), with this tick's HIP: a task that renders a contact replaces the
   // constraints' forces in `out` with it and returns true while it does.
   virtual bool render_contact(sim::World& world, const Vec3& hip_base_m, haptics::TickOutput& out) = 0;
-  // The route point the slave is given for this tick's proxy (base frame, m).
-  virtual Vec3 slave_route(const Vec3& proxy_base_m) = 0;
   // Success bookkeeping at the end of a tick: slave tool, proxy, and whether a contact was rendered.
   void observe(double t_s, const Vec3& ree_base_m, const Vec3& proxy_base_m, bool rendering);
   double reached_s() const { return slave_.reached_s; }        // slave tool dwelt at the goal (-1: not yet)
