@@ -80,8 +80,8 @@ int run_capture(const std::vector<std::string>& argv) {
   sensor::PipelineSettings settings = sensor::load_pipeline_settings(cfg_path);
   if (args.flag("no-noise")) settings.kinect.noise.enabled = false;
   const sim::ArmSettings arm = sim::load_arm_settings(resolve_data_path(args.value("arm", "config/arm.yaml")).string());
-  std::unique_ptr<sim::ToolPath> path;
-  if (args.has("path")) path = std::make_unique<sim::ToolPath>(sim::load_tool_path_csv(resolve_data_path(args.value("path")).string()));
+  std::unique_ptr<ToolPath> path;
+  if (args.has("path")) path = std::make_unique<ToolPath>(load_tool_path_csv(resolve_data_path(args.value("path")).string()));
 
   // Everything goes to a sibling temporary folder, renamed into place at the end.
   const fs::path out = args.value("out");

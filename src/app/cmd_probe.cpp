@@ -12,7 +12,7 @@
 #include "core/files.hpp"
 #include "core/json.hpp"
 #include "haptics/engine.hpp"
-#include "sim/tool_path.hpp"
+#include "core/tool_path.hpp"
 
 namespace pcavr::app {
 namespace {
@@ -50,7 +50,7 @@ int run_probe(const std::vector<std::string>& argv) {
   const haptics::HapticsSettings settings = haptics::load_haptics_settings(config_file);
   std::size_t dropped = 0;
   const cloud::PointCloud cloud = cloud::read_pcd(cloud_file, &dropped);
-  const sim::ToolPath path = sim::load_tool_path_csv(path_file);  // HIP path, cloud frame
+  const ToolPath path = load_tool_path_csv(path_file);  // HIP path, cloud frame
   haptics::ConstraintModel model(settings, config_file);
   std::vector<std::int32_t> target_labels;
   for (const auto& s : args.values("target-label")) {

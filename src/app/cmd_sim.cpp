@@ -22,8 +22,8 @@ int run_sim(const std::vector<std::string>& argv) {
   const std::string scene = resolve_data_path(args.positional()[0]).string();
   const std::string arm_yaml = resolve_data_path(args.value("arm", "config/arm.yaml")).string();
   const sim::ArmSettings arm = sim::load_arm_settings(arm_yaml);
-  std::unique_ptr<sim::ToolPath> path;
-  if (args.has("path")) path = std::make_unique<sim::ToolPath>(sim::load_tool_path_csv(resolve_data_path(args.value("path")).string()));
+  std::unique_ptr<ToolPath> path;
+  if (args.has("path")) path = std::make_unique<ToolPath>(load_tool_path_csv(resolve_data_path(args.value("path")).string()));
 
   sim::World world = sim::World::load(scene);
   sim::ArmController controller(world, arm.controller, sim::arm_joint_limits(world, arm));

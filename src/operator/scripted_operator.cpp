@@ -4,7 +4,7 @@
 
 namespace pcavr::op {
 
-ScriptedOperator::ScriptedOperator(sim::ToolPath path, PathFrame frame, const MasterSlaveMapping& mapping, std::string kind)
+ScriptedOperator::ScriptedOperator(ToolPath path, PathFrame frame, const MasterSlaveMapping& mapping, std::string kind)
     : path_(std::move(path)), frame_(frame), mapping_(mapping), kind_(std::move(kind)) {}
 
 OperatorAction ScriptedOperator::act(const OperatorView& view) {
@@ -16,9 +16,9 @@ OperatorAction ScriptedOperator::act(const OperatorView& view) {
   return a;
 }
 
-sim::ToolPath timed_by_speed(const std::vector<Vec3>& points, double speed, double start_s) {
+ToolPath timed_by_speed(const std::vector<Vec3>& points, double speed, double start_s) {
   if (!(speed > 0)) throw InputError("scripted operator: speed_m_per_s must be positive");
-  sim::ToolPath p;
+  ToolPath p;
   double t = start_s;
   for (std::size_t i = 0; i < points.size(); ++i) {
     if (i > 0) {

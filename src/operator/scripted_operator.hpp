@@ -9,7 +9,7 @@
 
 #include "operator/mapping.hpp"
 #include "operator/operator.hpp"
-#include "sim/tool_path.hpp"
+#include "core/tool_path.hpp"
 
 namespace pcavr::op {
 
@@ -19,19 +19,19 @@ class ScriptedOperator : public Operator {
  public:
   // `path` in `frame`; world paths are mapped through `mapping` (which must stay indexed as it
   // was at the start: scripted operators do not clutch).
-  ScriptedOperator(sim::ToolPath path, PathFrame frame, const MasterSlaveMapping& mapping, std::string kind = "scripted");
+  ScriptedOperator(ToolPath path, PathFrame frame, const MasterSlaveMapping& mapping, std::string kind = "scripted");
   OperatorAction act(const OperatorView& view) override;
   std::string kind() const override { return kind_; }
   double end_s() const { return path_.end_s(); }
 
  private:
-  sim::ToolPath path_;
+  ToolPath path_;
   PathFrame frame_;
   const MasterSlaveMapping& mapping_;
   std::string kind_;
 };
 
 // Waypoints at a constant speed: times follow from the distances (the first at t = start_s).
-sim::ToolPath timed_by_speed(const std::vector<Vec3>& points, double speed_m_per_s, double start_s = 0.0);
+ToolPath timed_by_speed(const std::vector<Vec3>& points, double speed_m_per_s, double start_s = 0.0);
 
 }  // namespace pcavr::op

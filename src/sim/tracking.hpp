@@ -3,12 +3,17 @@
 // tracking a scripted tool path (or holding the start pose), contact events recorded.
 #include <vector>
 
+#include "core/tool_path.hpp"
 #include "sim/arm_controller.hpp"
 #include "sim/contact_monitor.hpp"
-#include "sim/tool_path.hpp"
 #include "sim/world.hpp"
 
 namespace pcavr::sim {
+
+// Transitional: the tool path moved to core (pcavr::ToolPath); these keep sim::ToolPath callers
+// (src/teleop/loop.cpp) building until they switch. Remove with the last sim:: use.
+using pcavr::load_tool_path_csv;
+using pcavr::ToolPath;
 
 struct TrackingStats {
   long steps = 0;

@@ -88,7 +88,7 @@ TEST(SimulatedOperator, DeviceForceChangesItsPath) {
 TEST(ScriptedOperator, WorldWaypointsLandOnTheRobotWhereTheScriptSays) {
   MasterSlaveMapping map(MappingSettings{});
   map.index(Vec3(0.01, 0.0, -0.01), Vec3(0.15, -0.35, 0.10));
-  sim::ToolPath path = timed_by_speed({Vec3(0.15, -0.35, 0.10), Vec3(0.0, -0.5, 0.05)}, 0.1);
+  ToolPath path = timed_by_speed({Vec3(0.15, -0.35, 0.10), Vec3(0.0, -0.5, 0.05)}, 0.1);
   ScriptedOperator op(path, PathFrame::kWorld, map);
   for (double t : {0.0, 0.7, 1.3, 5.0}) {
     OperatorView v;

@@ -6,7 +6,7 @@
 
 #include "core/math.hpp"
 
-namespace pcavr::sim {
+namespace pcavr {
 
 struct ToolPath {
   std::vector<double> t_s;
@@ -21,4 +21,4 @@ struct ToolPath {
 // Errors name the file and the row.
 ToolPath load_tool_path_csv(const std::string& path);
 
-}  // namespace pcavr::sim
+}  // namespace pcavr

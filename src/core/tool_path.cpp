@@ -1,11 +1,11 @@
-#include "sim/tool_path.hpp"
+#include "core/tool_path.hpp"
 
 #include <algorithm>
 
 #include "core/csv.hpp"
 #include "core/error.hpp"
 
-namespace pcavr::sim {
+namespace pcavr {
 
 Vec3 ToolPath::at(double t) const {
   if (t_s.empty()) return Vec3::Zero();
@@ -38,4 +38,4 @@ ToolPath load_tool_path_csv(const std::string& path) {
   return p;
 }
 
-}  // namespace pcavr::sim
+}  // namespace pcavr
