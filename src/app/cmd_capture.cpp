@@ -17,11 +17,10 @@
 #include "core/error.hpp"
 #include "core/files.hpp"
 #include "core/json.hpp"
+#include "core/tool_path.hpp"
 #include "core/yaml.hpp"
 #include "sensor/frame_pipeline.hpp"
-#include "sim/arm_settings.hpp"
-#include "sim/contact_monitor.hpp"
-#include "sim/tracking.hpp"
+#include "sim/rig.hpp"
 
 namespace pcavr::app {
 namespace {
@@ -79,7 +78,8 @@ int run_capture(const std::vector<std::string>& argv) {
   const std::string cfg_path = resolve_data_path(args.value("config", "config/sensor/kinect_v1.yaml")).string();
   sensor::PipelineSettings settings = sensor::load_pipeline_settings(cfg_path);
   if (args.flag("no-noise")) settings.kinect.noise.enabled = false;
-  const sim::ArmSettings arm = sim::load_arm_settings(resolve_data_path(args.value("arm", "config/arm.yaml")).string());
+  // The rig is loaded before anything is written, so a bad scene or arm file leaves no folder.
+  sim::Rig rig(scene, resolve_data_path(args.value("arm", "config/arm.yaml")).string());
   std::unique_ptr<ToolPath> path;
   if (args.has("path")) path = std::make_unique<ToolPath>(load_tool_path_csv(resolve_data_path(args.value("path")).string()));
 
@@ -100,11 +100,9 @@ int run_capture(const std::vector<std::string>& argv) {
   } cleanup{tmp};
   for (const char* sub : {"rgb", "depth", "depth_clean", "labels", "clouds"}) make_output_dir(tmp / sub);
 
-  sim::World world = sim::World::load(scene);
+  sim::World& world = rig.world();
   world.reset();
   mj_forward(world.model(), world.data());
-  sim::ArmController controller(world, arm.controller, sim::arm_joint_limits(world, arm));
-  sim::ContactMonitor contacts(world);
   sensor::FramePipeline pipeline(world, settings);
   Rng rng = make_rng(seed, 3);  // stream 3: the sensor
 
@@ -119,7 +117,7 @@ int run_capture(const std::vector<std::string>& argv) {
   for (long f = 0; f < frames; ++f) {
     // Frame f at t = f / rate (stepping to the frame time, so timestamps do not drift).
     const double t_frame = static_cast<double>(f) / settings.kinect.rate_hz;
-    if (t_frame > world.time_s()) sim::run_tracking(world, controller, contacts, path.get(), t_frame - world.time_s());
+    if (t_frame > world.time_s()) sim::run_tracking(rig, path.get(), t_frame - world.time_s());
     mj_forward(world.model(), world.data());
     pipeline.process(world, rng, r);
     if (!r.warning.empty()) std::fprintf(stderr, "warning: frame %ld: %s\n", f, r.warning.c_str());

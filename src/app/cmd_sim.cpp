@@ -6,9 +6,8 @@
 #include "app/command.hpp"
 #include "core/error.hpp"
 #include "core/files.hpp"
-#include "sim/arm_settings.hpp"
-#include "sim/contact_monitor.hpp"
-#include "sim/tracking.hpp"
+#include "core/tool_path.hpp"
+#include "sim/rig.hpp"
 
 namespace pcavr::app {
 namespace {
@@ -21,14 +20,12 @@ int run_sim(const std::vector<std::string>& argv) {
 
   const std::string scene = resolve_data_path(args.positional()[0]).string();
   const std::string arm_yaml = resolve_data_path(args.value("arm", "config/arm.yaml")).string();
-  const sim::ArmSettings arm = sim::load_arm_settings(arm_yaml);
   std::unique_ptr<ToolPath> path;
   if (args.has("path")) path = std::make_unique<ToolPath>(load_tool_path_csv(resolve_data_path(args.value("path")).string()));
 
-  sim::World world = sim::World::load(scene);
-  sim::ArmController controller(world, arm.controller, sim::arm_joint_limits(world, arm));
-  sim::ContactMonitor contacts(world);
-  const sim::TrackingStats st = sim::run_tracking(world, controller, contacts, path.get(), duration);
+  sim::Rig rig(scene, arm_yaml);
+  const sim::TrackingStats st = sim::run_tracking(rig, path.get(), duration);
+  const sim::World& world = rig.world();
 
   std::printf("scene          %s\n", scene.c_str());
   std::printf("steps          %ld (%.3f s simulated, timestep %.4f s)\n", st.steps, st.sim_s, world.timestep_s());
@@ -39,7 +36,7 @@ int run_sim(const std::vector<std::string>& argv) {
   }
   std::printf("joint limits   peak speed %.0f%% of limit, position limit excess %.4f rad\n",
               100 * st.max_velocity_ratio, st.max_limit_excess_rad);
-  const auto& events = contacts.events();
+  const auto& events = rig.contacts().events();
   std::printf("collisions     %zu event%s\n", events.size(), events.size() == 1 ? "" : "s");
   for (const auto& e : events) {
     std::string arms;

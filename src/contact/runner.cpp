@@ -13,8 +13,8 @@
 #include "core/files.hpp"
 #include "core/rng.hpp"
 #include "estimation/render.hpp"
-#include "sim/arm_settings.hpp"
 #include "sim/ft_sensor.hpp"
+#include "sim/rig.hpp"
 
 namespace pcavr::contact {
 
@@ -106,16 +106,17 @@ void compute_metrics(const ContactScenario& sc, ContactRun& run) {
 
 ContactRun run_contact_scenario(const ContactScenario& sc) {
   const auto wall0 = std::chrono::steady_clock::now();
-  sim::World world = sim::World::load(resolve_data_path(sc.scene).string());
+  sim::Rig rig(resolve_data_path(sc.scene).string(), resolve_data_path(sc.arm).string());
+  sim::World& world = rig.world();
   if (std::abs(world.timestep_s() - 1e-3) > 1e-12)
     throw InputError(sc.scene + ": the contact cell must step at 1 ms (option timestep=\"0.001\"), it has " +
                      std::to_string(world.timestep_s()));
-  const sim::ArmSettings arm = sim::load_arm_settings(resolve_data_path(sc.arm).string());
   world.reset("home");
   ContactCell cell(world);
   cell.set_plate(sc.plate);
   mj_forward(world.model(), world.data());
-  sim::ArmController controller(world, arm.controller, sim::arm_joint_limits(world, arm));
+  // The reference restarts at the pose with the plate in place.
+  sim::ArmController& controller = rig.controller();
   controller.reset(world);
   const Vec3 p_home = world.tcp_position_m();
   const Quat q_home(world.tcp_rotation());
