@@ -34,4 +34,32 @@ void Loader::check_choice(const YamlNode& n, const std::string& value, Choices c
   n.fail("'" + value + "' is not one of: " + allowed.str());
 }
 
+namespace {
+
+std::string emit_value(const YAML::Node& n) {
+  if (n.IsScalar()) return n.Scalar();
+  YAML::Emitter e;
+  e << YAML::Flow << n;
+  return e.c_str();
+}
+
+}  // namespace
+
+void Loader::read_assignments(const YamlNode& n, const std::string& prefix, std::vector<std::string>& out) {
+  if (n.is_null()) return;
+  if (!n.is_map()) n.fail("expected a mapping of keys to values");
+  for (const auto& k : n.keys()) {
+    const YamlNode child = n.at(k);
+    if (child.is_map()) read_assignments(child, prefix + k + ".", out);
+    else out.push_back(prefix + k + "=" + emit_value(child.raw()));
+  }
+}
+
+void Loader::read_yaml_text(const YamlNode& n, std::string& out) {
+  if (!n.is_map()) n.fail("expected a mapping");
+  YAML::Emitter e;
+  e << n.raw();
+  out = e.c_str();
+}
+
 }  // namespace pcavr::config

@@ -7,10 +7,18 @@
 //     v("limits", limits, "nested settings");            // a struct with its own visit()
 //   }
 //
+// Field types: bool, integers (unsigned ones reject negative values), floating point, strings,
+// Vec3, vectors of numbers, Vec3 and strings, nested settings structs, std::optional of any of
+// these (engaged when the key is present), Assignments (a free-form mapping kept as key.path=value
+// overrides of another file) and YamlText (a mapping kept as YAML for a later reader). Extras:
+// Range, Choices, Fresh (a present key starts the field from its type's defaults) and Keyed (a
+// mapping of names to entries, read into a std::vector in file order).
+//
 // and the same list loads YAML (unknown keys and out-of-range values are errors naming the file,
 // line and key), prints defaults and goes into a run's metadata.
 #include <algorithm>
 #include <initializer_list>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <type_traits>
@@ -31,6 +39,36 @@ struct Range {
 struct Choices {
   std::initializer_list<std::string_view> values;
 };
+
+// When the key is present the field starts from its type's defaults rather than the enclosing
+// struct's, so e.g. `tasks: {free: ...}` means only the free task even if reach is on by default.
+struct Fresh {};
+
+// A mapping whose keys name the entries of a std::vector<T>, in file order ({I: {...}, II: ...}):
+// each entry's `key` member gets its key and its `value` member is read from the key's value.
+template <class T, class K, class Val>
+struct Keyed {
+  K T::*key;
+  Val T::*value;
+};
+template <class T, class K, class Val>
+Keyed(K T::*, Val T::*) -> Keyed<T, K, Val>;
+
+// A free-form mapping kept as `key.path=value` assignments in file order ({a: {b: 1}, c.d: x} ->
+// a.b=1, c.d=x): the overrides of another settings file, as `--set` and apply_override() take them.
+struct Assignments {
+  std::vector<std::string> items;
+};
+
+// A mapping kept as YAML text, for a reader that interprets it later (e.g. expect: bounds).
+struct YamlText {
+  std::string yaml;
+};
+
+template <class T>
+struct IsOptional : std::false_type {};
+template <class T>
+struct IsOptional<std::optional<T>> : std::true_type {};
 
 template <class T, class = void>
 struct IsSettings : std::false_type {};
@@ -64,6 +102,26 @@ class Loader {
     check_choice(node_.at(key), field, choices);
   }
 
+  template <class T>
+  void operator()(const char* key, T& field, const char* doc, Fresh) {
+    if (present(key)) field = T{};
+    (*this)(key, field, doc);
+  }
+
+  template <class T, class K, class Val>
+  void operator()(const char* key, std::vector<T>& field, const char* doc, Keyed<T, K, Val> keyed) {
+    if (!present(key)) return;
+    const YamlNode n = node_.at(key);
+    if (!n.is_map()) n.fail(std::string("expected a mapping (") + doc + ")");
+    field.clear();
+    for (const auto& k : n.keys()) {
+      T entry{};
+      entry.*keyed.key = k;
+      read(n.at(k), entry.*keyed.value);
+      field.push_back(std::move(entry));
+    }
+  }
+
   // Keys handled elsewhere (not by a field): not reported as unknown.
   void ignore(const char* key) { seen_.emplace_back(key); }
   void finish() const;
@@ -77,6 +135,8 @@ class Loader {
   static void read(const YamlNode& n, T& field);
   static void check_range(const YamlNode& n, double value, Range range);
   static void check_choice(const YamlNode& n, const std::string& value, Choices choices);
+  static void read_assignments(const YamlNode& n, const std::string& prefix, std::vector<std::string>& out);
+  static void read_yaml_text(const YamlNode& n, std::string& out);
 
   YamlNode node_;
   std::vector<std::string> seen_;
@@ -87,7 +147,9 @@ void Loader::read(const YamlNode& n, T& field) {
   if constexpr (std::is_same_v<T, bool>) {
     field = n.as_bool();
   } else if constexpr (std::is_integral_v<T>) {
-    field = static_cast<T>(n.as_int());
+    const long long x = n.as_int();
+    if (std::is_unsigned_v<T> && x < 0) n.fail("expected an integer >= 0");
+    field = static_cast<T>(x);
   } else if constexpr (std::is_floating_point_v<T>) {
     field = n.as_double();
   } else if constexpr (std::is_same_v<T, std::string>) {
@@ -109,6 +171,14 @@ void Loader::read(const YamlNode& n, T& field) {
   } else if constexpr (std::is_same_v<T, std::vector<std::string>>) {
     field.clear();
     for (const auto& item : n.items()) field.push_back(item.as_string());
+  } else if constexpr (std::is_same_v<T, Assignments>) {
+    field.items.clear();
+    read_assignments(n, "", field.items);
+  } else if constexpr (std::is_same_v<T, YamlText>) {
+    read_yaml_text(n, field.yaml);
+  } else if constexpr (IsOptional<T>::value) {
+    field.emplace();
+    read(n, *field);
   } else if constexpr (IsSettings<T>::value) {
     Loader inner(n);
     field.visit(inner);
@@ -136,9 +206,23 @@ class Writer {
     out_ << YAML::Key << key << YAML::Value;
     write(field);
   }
+  // An absent optional is left out (a key, even with a null value, would make it present).
+  template <class T>
+  void operator()(const char* key, const std::optional<T>& field, const char* doc) {
+    if (field) (*this)(key, *field, doc);
+  }
   template <class T, class Extra>
   void operator()(const char* key, const T& field, const char* doc, const Extra&) {
     (*this)(key, field, doc);
+  }
+  template <class T, class K, class Val>
+  void operator()(const char* key, const std::vector<T>& field, const char* /*doc*/, const Keyed<T, K, Val>& keyed) {
+    out_ << YAML::Key << key << YAML::Value << YAML::BeginMap;
+    for (const T& entry : field) {
+      out_ << YAML::Key << entry.*keyed.key << YAML::Value;
+      write(entry.*keyed.value);
+    }
+    out_ << YAML::EndMap;
   }
 
  private:
@@ -154,6 +238,16 @@ class Writer {
       out_ << YAML::Flow << YAML::BeginSeq;
       for (const auto& x : field) out_ << x;
       out_ << YAML::EndSeq;
+    } else if constexpr (std::is_same_v<T, Assignments>) {
+      out_ << YAML::BeginMap;
+      for (const auto& a : field.items) {
+        const auto eq = a.find('=');
+        out_ << YAML::Key << a.substr(0, eq) << YAML::Value << (eq == std::string::npos ? "" : a.substr(eq + 1));
+      }
+      out_ << YAML::EndMap;
+    } else if constexpr (std::is_same_v<T, YamlText>) {
+      if (field.yaml.empty()) out_ << YAML::Null;
+      else out_ << YAML::Load(field.yaml);
     } else if constexpr (IsSettings<T>::value) {
       out_ << YAML::BeginMap;
       const_cast<T&>(field).visit(*this);

@@ -126,5 +126,99 @@ TEST(Config, WriterEmitsEveryFieldAndReloadsToTheSameSettings) {
   EXPECT_EQ(b.weights, a.weights);
 }
 
+// The field types and extras a study file needs: optional blocks, a block that a present key
+// starts afresh, named entries in file order, free-form overrides, kept YAML, unsigned seeds.
+struct Entry {
+  std::string name;
+  Assignments overrides;
+};
+
+struct Blocks {
+  std::optional<Inner> a;
+  std::optional<Inner> b;
+  template <class V>
+  void visit(V& v) {
+    v("a", a, "block a");
+    v("b", b, "block b");
+  }
+};
+
+struct Spec {
+  std::uint64_t seed = 1;
+  Blocks blocks{Inner{}, std::nullopt};  // a on by default
+  std::vector<Entry> entries;
+  Assignments set;
+  YamlText expect;
+  template <class V>
+  void visit(V& v) {
+    v("seed", seed, "seed");
+    v("blocks", blocks, "blocks; only those given", Fresh{});
+    v("entries", entries, "name to overrides", Keyed{&Entry::name, &Entry::overrides});
+    v("set", set, "overrides");
+    v("expect", expect, "bounds");
+  }
+};
+
+std::string spec_error(const std::string& yaml) {
+  Spec s;
+  try {
+    load_into(YamlNode::parse(yaml, "spec.yaml"), s);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Config, OptionalFreshKeyedAssignmentsAndYamlTextFields) {
+  Spec d;
+  load_into(YamlNode::parse("seed: 3\n", "spec.yaml"), d);
+  EXPECT_EQ(d.seed, 3u);
+  EXPECT_TRUE(d.blocks.a.has_value()) << "defaults kept when the key is absent";
+  EXPECT_FALSE(d.blocks.b.has_value());
+
+  Spec s;
+  load_into(YamlNode::parse("blocks: {b: {gain_per_s: 4}}\n"
+                            "entries:\n  II: {x: 1, y: {z: [1, 2]}}\n  I: {}\n"
+                            "set: {a.b: c}\n"
+                            "expect: {m: {max: 1}}\n",
+                            "spec.yaml"),
+            s);
+  EXPECT_FALSE(s.blocks.a.has_value()) << "a present block key starts from the type's defaults";
+  ASSERT_TRUE(s.blocks.b.has_value());
+  EXPECT_EQ(s.blocks.b->gain_per_s, 4.0);
+  ASSERT_EQ(s.entries.size(), 2u);
+  EXPECT_EQ(s.entries[0].name, "II") << "file order";
+  EXPECT_EQ(s.entries[0].overrides.items, (std::vector<std::string>{"x=1", "y.z=[1, 2]"}));
+  EXPECT_EQ(s.entries[1].name, "I");
+  EXPECT_TRUE(s.entries[1].overrides.items.empty());
+  EXPECT_EQ(s.set.items, (std::vector<std::string>{"a.b=c"}));
+  EXPECT_NE(s.expect.yaml.find("max: 1"), std::string::npos) << s.expect.yaml;
+
+  // Written and read back: the same settings.
+  Spec r;
+  load_into(YamlNode::parse(to_yaml(s), "written.yaml"), r);
+  EXPECT_FALSE(r.blocks.a.has_value());
+  ASSERT_EQ(r.entries.size(), 2u);
+  EXPECT_EQ(r.entries[0].overrides.items, s.entries[0].overrides.items);
+  EXPECT_EQ(r.set.items, s.set.items);
+  EXPECT_EQ(r.expect.yaml, s.expect.yaml);
+}
+
+TEST(Config, NewFieldTypesNameFileLineAndKeyInTheirErrors) {
+  const std::string neg = spec_error("blocks: {}\nseed: -1\n");
+  EXPECT_NE(neg.find("spec.yaml:2"), std::string::npos) << neg;
+  EXPECT_NE(neg.find("seed"), std::string::npos) << neg;
+  EXPECT_NE(neg.find(">= 0"), std::string::npos) << neg;
+  const std::string entries = spec_error("entries: [I, II]\n");
+  EXPECT_NE(entries.find("entries"), std::string::npos) << entries;
+  EXPECT_NE(entries.find("expected a mapping"), std::string::npos) << entries;
+  const std::string set = spec_error("set: 3\n");
+  EXPECT_NE(set.find("spec.yaml:1"), std::string::npos) << set;
+  const std::string inner = spec_error("blocks: {b: {gain: 1}}\n");
+  EXPECT_NE(inner.find("unknown key 'gain'"), std::string::npos) << inner;
+  const std::string expect = spec_error("expect: [1]\n");
+  EXPECT_NE(expect.find("expected a mapping"), std::string::npos) << expect;
+}
+
 }  // namespace
 }  // namespace pcavr::config
