@@ -11,9 +11,9 @@
 #include "core/error.hpp"
 #include "core/files.hpp"
 #include "core/json.hpp"
+#include "core/tool_path.hpp"
 #include "haptics/engine.hpp"
 #include "operator/device.hpp"
-#include "sim/tool_path.hpp"
 
 namespace pcavr::app {
 namespace {
@@ -53,7 +53,7 @@ int run_probe(const std::vector<std::string>& argv) {
   const op::DeviceSpec device = op::device_preset(args.value("device", "geomagic_touch"));
   std::size_t dropped = 0;
   const cloud::PointCloud cloud = cloud::read_pcd(cloud_file, &dropped);
-  const sim::ToolPath path = sim::load_tool_path_csv(path_file);  // HIP path, cloud frame
+  const ToolPath path = load_tool_path_csv(path_file);  // HIP path, cloud frame
   haptics::ConstraintModel model(settings, config_file);
   std::vector<std::int32_t> target_labels;
   for (const auto& s : args.values("target-label")) {

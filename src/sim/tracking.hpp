@@ -3,9 +3,9 @@
 // tracking a scripted tool path (or holding the start pose), contact events recorded.
 #include <vector>
 
+#include "core/tool_path.hpp"
 #include "sim/arm_controller.hpp"
 #include "sim/contact_monitor.hpp"
-#include "sim/tool_path.hpp"
 #include "sim/world.hpp"
 
 namespace pcavr::sim {

@@ -1,6 +1,7 @@
 #include "teleop/master.hpp"
 
 #include "core/files.hpp"
+#include "core/tool_path.hpp"
 #include "operator/scripted_operator.hpp"
 #include "operator/simulated_operator.hpp"
 
@@ -13,12 +14,12 @@ std::unique_ptr<op::Operator> make_operator(const Scenario& sc, const op::Master
   const auto& o = sc.operator_;
   switch (o.kind) {
     case OperatorKind::kScripted: {
-      sim::ToolPath path = o.path_file.empty() ? op::timed_by_speed(o.waypoints_m, o.speed_m_per_s)
-                                               : sim::load_tool_path_csv(resolve_data_path(o.path_file).string());
+      ToolPath path = o.path_file.empty() ? op::timed_by_speed(o.waypoints_m, o.speed_m_per_s)
+                                               : load_tool_path_csv(resolve_data_path(o.path_file).string());
       return std::make_unique<op::ScriptedOperator>(std::move(path), o.frame, map);
     }
     case OperatorKind::kReplay:
-      return std::make_unique<op::ScriptedOperator>(sim::load_tool_path_csv(resolve_data_path(o.path_file).string()), o.frame,
+      return std::make_unique<op::ScriptedOperator>(load_tool_path_csv(resolve_data_path(o.path_file).string()), o.frame,
                                                     map, "replay");
     case OperatorKind::kSimulated:
       break;
