@@ -10,7 +10,7 @@
 #include "app/command.hpp"
 #include "core/error.hpp"
 #include "core/files.hpp"
-#include "teleop/study.hpp"
+#include "teleop/study_runner.hpp"
 
 namespace pcavr::app {
 namespace {

@@ -1,5 +1,7 @@
 #include "core/files.hpp"
 
+#include <unistd.h>
+
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -23,6 +25,27 @@ void write_file_atomic(const std::filesystem::path& path, const std::string& con
     }
   }
   std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) {
+    std::filesystem::remove(tmp, ec);
+    throw RuntimeError(path.string() + ": cannot move into place: " + ec.message());
+  }
+}
+
+void write_shared_file_atomic(const std::filesystem::path& path, const std::string& content) {
+  std::error_code ec;
+  if (std::filesystem::exists(path, ec)) {
+    try {
+      if (read_text_file(path) == content) return;
+    } catch (const InputError&) {
+    }
+  }
+  // A temporary name of our own, so that concurrent writers never share one.
+  std::filesystem::path tmp = path;
+  tmp += ".";
+  tmp += std::to_string(::getpid());
+  tmp += ".tmp";
+  write_file_atomic(tmp, content);
   std::filesystem::rename(tmp, path, ec);
   if (ec) {
     std::filesystem::remove(tmp, ec);

@@ -9,6 +9,11 @@ namespace pcavr {
 // Writes `content` to `path` atomically; throws RuntimeError naming the path on failure.
 void write_file_atomic(const std::filesystem::path& path, const std::string& content);
 
+// The same for a file several processes may write at once with identical content (e.g. a
+// study's study.yaml): the temporary file is unique to this process, and an existing file with
+// this content is left as it is.
+void write_shared_file_atomic(const std::filesystem::path& path, const std::string& content);
+
 // Reads a whole text file; throws InputError naming the path if it cannot be read.
 std::string read_text_file(const std::filesystem::path& path);
 

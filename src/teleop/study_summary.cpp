@@ -11,6 +11,7 @@
 #include "core/files.hpp"
 #include "core/json.hpp"
 #include "core/yaml.hpp"
+#include "teleop/study_trials.hpp"
 
 namespace pcavr::teleop {
 
@@ -173,14 +174,13 @@ std::vector<TrialRow> parse_trials(const std::string& text, const std::string& w
 }
 
 std::vector<SummaryRow> summarise(const StudySpec& study, const std::vector<TrialRow>& trials) {
-  std::vector<std::string> tasks;
-  if (study.reach) tasks.push_back("reach");
-  if (study.free.enabled) tasks.push_back("free");
+  const std::vector<std::string> tasks = task_names(study);
   std::vector<std::string> profiles{"all"};
-  for (const auto& p : study.profiles)
+  for (const auto& p : study.operators.profiles)
     if (std::find(profiles.begin(), profiles.end(), p) == profiles.end()) profiles.push_back(p);
   std::vector<std::string> reach_targets;
-  for (const auto& t : study.targets) reach_targets.push_back(t.rfind("target_", 0) == 0 ? t.substr(7) : t);
+  if (study.tasks.reach)
+    for (const auto& t : study.tasks.reach->targets) reach_targets.push_back(short_target(t));
 
   std::vector<SummaryRow> rows;
   for (const auto& task : tasks) {
@@ -248,8 +248,8 @@ std::string summary_md(const StudySpec& study, const std::vector<SummaryRow>& ro
   for (const auto& r : rows)
     if (r.profile == "all") n_trials += static_cast<std::size_t>(r.trials);
   o << "# Study " << study.name << "\n\n";
-  o << "Simulated operators: " << study.operators << " (profiles";
-  for (const auto& p : study.profiles) o << " " << p;
+  o << "Simulated operators: " << study.operators.count << " (profiles";
+  for (const auto& p : study.operators.profiles) o << " " << p;
   o << ", split evenly in order), " << study.repetitions << " repetitions, " << n_trials
     << " trials. Base scenario " << study.scenario << "; environments";
   for (const auto& e : study.environments) o << " " << e.name;
@@ -268,18 +268,18 @@ std::string summary_md(const StudySpec& study, const std::vector<SummaryRow>& ro
     }
     o << "\n";
   };
-  if (study.reach) {
+  if (study.tasks.reach) {
     o << "## Task II: reach T1, T2, T3 from S (paper 000 Fig. 16, 17)\n\n";
     table("reach", false);
     o << "By operator profile:\n\n";
     table("reach", true);
   }
-  if (study.free.enabled) {
-    o << "## Task I: move freely for " << format_double(study.free.duration_s)
+  if (study.tasks.free) {
+    o << "## Task I: move freely for " << format_double(study.tasks.free->duration_s)
       << " s without avoiding objects (a seeded random tour, scripted)\n\n";
     table("free", false);
   }
-  if (study.reach) {
+  if (study.tasks.reach) {
     o << "## Against the papers: simulated operators (this study) vs human subjects (published)\n\n";
     o << "Mean time to target in s (reduction). Paper 000: Fig. 17, Environment I (visual only) → II (regional + LAFF "
          "guidance), 10 subjects × 10 repetitions. Paper 001: Fig. 11, without → with virtual fixtures (FRVF + PFF "
@@ -365,7 +365,7 @@ ScenarioCheck check_study(const std::filesystem::path& dir, const std::string& e
   try {
     const StudySpec study = load_study_dir(dir);
     c.name = "study " + study.name + " (" + dir.string() + ")";
-    std::string expect = study.expect_yaml, where = study.file;
+    std::string expect = study.expect.yaml, where = study.file;
     if (!expect_file.empty()) {
       // Any YAML file with an expect: mapping (a study file, or bounds kept on their own).
       const YamlNode doc = YamlNode::load_file(expect_file);
@@ -386,6 +386,34 @@ ScenarioCheck check_study(const std::filesystem::path& dir, const std::string& e
     c.error = e.what();
   }
   return c;
+}
+
+void assemble_study(const StudySpec& study, const std::filesystem::path& dir, bool plots) {
+  const std::vector<Trial> trials = enumerate_trials(study);
+  std::string csv = trials_csv_header() + "\n";
+  std::vector<std::string> missing;
+  for (const auto& t : trials) {
+    const std::string row = finished_row(trial_path(dir, t), t);
+    if (row.empty()) missing.push_back(t.id);
+    else csv += row + "\n";
+  }
+  if (!missing.empty()) {
+    std::string some;
+    for (std::size_t i = 0; i < missing.size() && i < 5; ++i) some += (i ? ", " : "") + missing[i];
+    throw InputError(dir.string() + ": " + std::to_string(missing.size()) + " of " + std::to_string(trials.size()) +
+                     " trials have no result (" + some + (missing.size() > 5 ? ", ..." : "") + ")");
+  }
+  write_shared_file_atomic(dir / "trials.csv", csv);
+  const auto rows = summarise(study, parse_trials(csv, (dir / "trials.csv").string()));
+  write_shared_file_atomic(dir / "summary.csv", summary_csv(rows));
+  write_shared_file_atomic(dir / "summary.md", summary_md(study, rows));
+  write_shared_file_atomic(dir / "comparison.csv", comparison_csv(study, rows));
+  if (!plots) return;
+  const auto script = source_root() / "scripts" / "plot_study.py";
+  const std::string cmd = "/usr/bin/python3 '" + script.string() + "' '" + dir.string() + "' >/dev/null 2>&1";
+  if (std::system(cmd.c_str()) != 0)
+    std::fprintf(stderr, "pcavr study: warning: plots not written (%s failed; is python3-matplotlib installed?)\n",
+                 script.c_str());
 }
 
 }  // namespace pcavr::teleop

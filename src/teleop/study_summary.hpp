@@ -5,12 +5,14 @@
 // submovements), and the reduction in % against the baseline environment — the quantities of
 // paper 000 Fig. 16 (collisions) and Fig. 17 (time per target), and paper 001 section 5.
 // Everything is computed from trials.csv text, so a summary can always be recomputed from it.
+// Depends on the specification and the trial files only, never on the runner.
+#include <filesystem>
 #include <map>
 #include <string>
 #include <vector>
 
 #include "teleop/expect.hpp"
-#include "teleop/study.hpp"
+#include "teleop/study_spec.hpp"
 
 namespace pcavr::teleop {
 
@@ -63,6 +65,10 @@ std::string summary_md(const StudySpec& study, const std::vector<SummaryRow>& ro
 // Long-format table for plots: source (paper000 | paper001 | simulated), target, environment
 // (without | with constraints for the papers; the study's names for simulated), time, sd, collisions.
 std::string comparison_csv(const StudySpec& study, const std::vector<SummaryRow>& rows);
+
+// Writes trials.csv, summary.csv, summary.md and comparison.csv (and plots) from DIR/trials/.
+// Throws InputError naming the missing trials if any has no result.
+void assemble_study(const StudySpec& study, const std::filesystem::path& dir, bool plots);
 
 // Metric values of a summary.csv for `expect:` checks: "<task>.<env>.<target>.<column>" for
 // the pooled rows (reach.II.T1.time_reduction_pct), "<task>.<env>.<target>.<profile>.<column>"

@@ -14,7 +14,7 @@
 #include <sstream>
 #include <thread>
 
-#include "teleop/study.hpp"
+#include "teleop/study_runner.hpp"
 
 namespace {
 

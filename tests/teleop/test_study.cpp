@@ -19,7 +19,8 @@
 
 #include "core/error.hpp"
 #include "core/files.hpp"
-#include "teleop/study.hpp"
+#include "teleop/study_runner.hpp"
+#include "teleop/study_spec.hpp"
 #include "teleop/study_summary.hpp"
 
 namespace pcavr::teleop {
