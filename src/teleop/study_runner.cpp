@@ -72,7 +72,7 @@ std::vector<const Trial*> pending_trials(const std::vector<Trial>& trials, const
 void check_overrides(const StudySpec& study, const std::vector<const Trial*>& pending) {
   std::set<std::string> seen;
   for (const Trial* t : pending) {
-    if (!seen.insert(t->task + "/" + t->environment).second) continue;
+    if (!seen.insert(std::string(config::name_of(t->task)) + "/" + t->environment).second) continue;
     try {
       (void)load_scenario(resolve_data_path(study.scenario).string(), t->overrides);
     } catch (const InputError& e) {
@@ -157,9 +157,9 @@ std::string run_trial(const StudySpec& study, const Trial& t) {
   RunOptions opt;
   opt.record = false;
   const RunMetrics m = run_scenario(sc, opt).metrics;
-  const bool timed = t.task == "reach" && m.reached;
+  const bool timed = t.task == TaskKind::kReach && m.reached;
   std::ostringstream o;
-  o << t.id << ',' << t.task << ',' << t.environment << ',' << t.target << ',' << t.operator_name << ',' << t.profile << ','
+  o << t.id << ',' << config::name_of(t.task) << ',' << t.environment << ',' << t.target << ',' << t.operator_name << ',' << t.profile << ','
     << t.repetition << ',' << t.seed << ',' << (m.reached ? 1 : 0) << ',' << (timed ? format_double(m.time_to_target_s) : "")
     << ',' << m.collisions << ',' << m.link_collisions << ',' << format_double(m.path_length_m) << ','
     << format_double(m.max_force_N) << ',' << format_double(m.hand_effort_Ns) << ',' << m.submovements << ','

@@ -132,7 +132,7 @@ std::string free_tour_waypoints(const FreeTaskSettings& f, int seed) {
 // The overrides that make the base scenario this trial's task.
 void add_task_overrides(const StudySpec& study, const std::string& target_body, Trial& t) {
   std::vector<std::string>& o = t.overrides;
-  if (t.task == "reach") {
+  if (t.task == TaskKind::kReach) {
     o.push_back("task.kind=reach");
     o.push_back("task.target=" + target_body);
     o.push_back("operator.kind=simulated");
@@ -156,7 +156,7 @@ void add_task_overrides(const StudySpec& study, const std::string& target_body, 
 
 // Where a trial sits in the enumeration, with the widths of the padded numbers in its id.
 struct TrialPlace {
-  std::string task;
+  TaskKind task;
   const StudyEnvironment* env;
   std::string target_body;             // "" for free
   int op, rep, op_width, rep_width;
@@ -167,14 +167,14 @@ Trial make_trial(const StudySpec& study, const TrialPlace& at, const std::string
   t.index = index;
   t.task = at.task;
   t.environment = at.env->name;
-  t.target = at.task == "reach" ? short_target(at.target_body) : "-";
+  t.target = at.task == TaskKind::kReach ? short_target(at.target_body) : "-";
   t.operator_index = at.op;
   t.operator_name = "op" + padded(at.op + 1, at.op_width);
   const auto& profiles = study.operators.profiles;
   t.profile = profiles[static_cast<std::size_t>(at.op) * profiles.size() / static_cast<std::size_t>(study.operators.count)];
   t.repetition = at.rep;
   t.seed = trial_seed(study.seed, at.op, at.rep);
-  t.id = at.task + "-" + t.environment + (at.task == "reach" ? "-" + t.target : "") + "-" + t.operator_name + "-r" +
+  t.id = std::string(config::name_of(at.task)) + "-" + t.environment + (at.task == TaskKind::kReach ? "-" + t.target : "") + "-" + t.operator_name + "-r" +
          padded(at.rep, at.rep_width);
   t.overrides = study.set.items;
   t.overrides.insert(t.overrides.end(), at.env->overrides.items.begin(), at.env->overrides.items.end());
@@ -218,10 +218,10 @@ StudySpec load_study_dir(const std::filesystem::path& dir) {
   return parse_study(read_text_file(file), file.string());
 }
 
-std::vector<std::string> task_names(const StudySpec& study) {
-  std::vector<std::string> tasks;
-  if (study.tasks.reach) tasks.push_back("reach");
-  if (study.tasks.free) tasks.push_back("free");
+std::vector<TaskKind> study_tasks(const StudySpec& study) {
+  std::vector<TaskKind> tasks;
+  if (study.tasks.reach) tasks.push_back(TaskKind::kReach);
+  if (study.tasks.free) tasks.push_back(TaskKind::kFree);
   return tasks;
 }
 
@@ -238,9 +238,9 @@ std::vector<Trial> enumerate_trials(const StudySpec& study) {
   at.op_width = std::max(2, static_cast<int>(std::to_string(study.operators.count).size()));
   at.rep_width = std::max(2, static_cast<int>(std::to_string(study.repetitions).size()));
   std::vector<Trial> trials;
-  for (const auto& task : task_names(study)) {
+  for (const TaskKind task : study_tasks(study)) {
     at.task = task;
-    const std::vector<std::string> targets = task == "reach" ? study.tasks.reach->targets : std::vector<std::string>{""};
+    const std::vector<std::string> targets = task == TaskKind::kReach ? study.tasks.reach->targets : std::vector<std::string>{""};
     for (const auto& env : study.environments)
       for (const auto& target : targets)
         for (int op = 0; op < study.operators.count; ++op)

@@ -18,6 +18,7 @@
 
 #include "core/config.hpp"
 #include "core/math.hpp"
+#include "teleop/scenario.hpp"
 
 namespace pcavr::teleop {
 
@@ -115,7 +116,7 @@ struct StudySpec {
 struct Trial {
   std::size_t index = 0;               // position in the study's enumeration
   std::string id;                      // reach-II-T1-op03-r07 / free-I-op01-r02 (file-name safe)
-  std::string task;                    // reach | free
+  TaskKind task = TaskKind::kReach;     // reach | free
   std::string environment;
   std::string target;                  // short name (T1) for reach; "-" for free
   int operator_index = 0;              // 0-based
@@ -139,8 +140,8 @@ StudySpec load_study_dir(const std::filesystem::path& dir);
 // baseline among the environments, ...); errors name the file, and the line where `root` has it.
 void validate(const StudySpec& study, const YamlNode& root);
 
-// The study's tasks in run order: "reach" and/or "free".
-std::vector<std::string> task_names(const StudySpec& study);
+// The study's tasks in run order: reach and/or free.
+std::vector<TaskKind> study_tasks(const StudySpec& study);
 // target_T1 -> T1 (other names as they are).
 std::string short_target(const std::string& body);
 

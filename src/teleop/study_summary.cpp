@@ -97,7 +97,7 @@ constexpr Published kPublished[] = {
 };
 constexpr double kP001CollisionsWithout = 4.0;  // paper 001 section 5: "The average number of collisions was 4"
 
-const SummaryRow* find(const std::vector<SummaryRow>& rows, const std::string& task, const std::string& env,
+const SummaryRow* find(const std::vector<SummaryRow>& rows, TaskKind task, const std::string& env,
                        const std::string& target, const std::string& profile) {
   for (const auto& r : rows)
     if (r.task == task && r.environment == env && r.target == target && r.profile == profile) return &r;
@@ -151,7 +151,8 @@ std::vector<TrialRow> parse_trials(const std::string& text, const std::string& w
   for (const auto& r : t.rows) {
     TrialRow x;
     x.id = r[c_id];
-    x.task = r[c_task];
+    if (!config::parse_enum(r[c_task], x.task) || x.task == TaskKind::kPress)
+      throw InputError(where + ": trial " + r[c_id] + ": task '" + r[c_task] + "' is not one of: reach, free");
     x.environment = r[c_env];
     x.target = r[c_target];
     x.operator_name = r[c_op];
@@ -174,7 +175,7 @@ std::vector<TrialRow> parse_trials(const std::string& text, const std::string& w
 }
 
 std::vector<SummaryRow> summarise(const StudySpec& study, const std::vector<TrialRow>& trials) {
-  const std::vector<std::string> tasks = task_names(study);
+  const std::vector<TaskKind> tasks = study_tasks(study);
   std::vector<std::string> profiles{"all"};
   for (const auto& p : study.operators.profiles)
     if (std::find(profiles.begin(), profiles.end(), p) == profiles.end()) profiles.push_back(p);
@@ -183,8 +184,8 @@ std::vector<SummaryRow> summarise(const StudySpec& study, const std::vector<Tria
     for (const auto& t : study.tasks.reach->targets) reach_targets.push_back(short_target(t));
 
   std::vector<SummaryRow> rows;
-  for (const auto& task : tasks) {
-    const std::vector<std::string> targets = task == "reach" ? reach_targets : std::vector<std::string>{"-"};
+  for (const TaskKind task : tasks) {
+    const std::vector<std::string> targets = task == TaskKind::kReach ? reach_targets : std::vector<std::string>{"-"};
     for (const auto& env : study.environments)
       for (const auto& target : targets)
         for (const auto& profile : profiles) {
@@ -221,7 +222,7 @@ std::vector<SummaryRow> summarise(const StudySpec& study, const std::vector<Tria
   for (auto& r : rows) {
     const SummaryRow* b = find(rows, r.task, study.baseline, r.target, r.profile);
     const bool is_base = r.environment == study.baseline;
-    r.time_reduction_pct = (!b || is_base || r.task != "reach") ? kNaN : reduction_pct(b->time_mean_s, r.time_mean_s);
+    r.time_reduction_pct = (!b || is_base || r.task != TaskKind::kReach) ? kNaN : reduction_pct(b->time_mean_s, r.time_mean_s);
     r.collisions_reduction_pct = (!b || is_base) ? kNaN : reduction_pct(b->collisions_mean, r.collisions_mean);
   }
   return rows;
@@ -233,7 +234,7 @@ std::string summary_csv(const std::vector<SummaryRow>& rows) {
       "link_collisions_mean,path_length_mean_m,max_force_mean_N,hand_effort_mean_Ns,submovements_mean,"
       "time_reduction_pct,collisions_reduction_pct\n";
   for (const auto& r : rows) {
-    o += r.task + "," + r.environment + "," + r.target + "," + r.profile + "," + std::to_string(r.trials) + "," +
+    o += std::string(config::name_of(r.task)) + "," + r.environment + "," + r.target + "," + r.profile + "," + std::to_string(r.trials) + "," +
          std::to_string(r.reached) + "," + cell(r.time_mean_s) + "," + cell(r.time_sd_s) + "," + cell(r.collisions_mean) +
          "," + cell(r.collisions_sd) + "," + cell(r.link_collisions_mean) + "," + cell(r.path_length_mean_m) + "," +
          cell(r.max_force_mean_N) + "," + cell(r.hand_effort_mean_Ns) + "," + cell(r.submovements_mean) + "," +
@@ -255,7 +256,7 @@ std::string summary_md(const StudySpec& study, const std::vector<SummaryRow>& ro
   for (const auto& e : study.environments) o << " " << e.name;
   o << "; reductions against " << study.baseline << ". Times are over the trials that reached the target (mean ± sample sd).\n\n";
 
-  auto table = [&](const std::string& task, bool per_profile) {
+  auto table = [&](TaskKind task, bool per_profile) {
     o << "| target | environment | operators | trials | reached | time (s) | tool collisions | link collisions | hand effort (N s) "
          "| submovements | time reduction | collision reduction |\n";
     o << "|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
@@ -270,14 +271,14 @@ std::string summary_md(const StudySpec& study, const std::vector<SummaryRow>& ro
   };
   if (study.tasks.reach) {
     o << "## Task II: reach T1, T2, T3 from S (paper 000 Fig. 16, 17)\n\n";
-    table("reach", false);
+    table(TaskKind::kReach, false);
     o << "By operator profile:\n\n";
-    table("reach", true);
+    table(TaskKind::kReach, true);
   }
   if (study.tasks.free) {
     o << "## Task I: move freely for " << format_double(study.tasks.free->duration_s)
       << " s without avoiding objects (a seeded random tour, scripted)\n\n";
-    table("free", false);
+    table(TaskKind::kFree, false);
   }
   if (study.tasks.reach) {
     o << "## Against the papers: simulated operators (this study) vs human subjects (published)\n\n";
@@ -297,10 +298,10 @@ std::string summary_md(const StudySpec& study, const std::vector<SummaryRow>& ro
       o << "| " << p.target << " | " << fixed(p.p000_without_s, 2) << " → " << fixed(p.p000_with_s, 2) << " ("
         << pct(reduction_pct(p.p000_without_s, p.p000_with_s)) << ") | " << fixed(p.p001_without_s, 2) << " → "
         << fixed(p.p001_with_s, 2) << " (" << pct(reduction_pct(p.p001_without_s, p.p001_with_s)) << ") |";
-      const SummaryRow* b = find(rows, "reach", study.baseline, p.target, "all");
+      const SummaryRow* b = find(rows, TaskKind::kReach, study.baseline, p.target, "all");
       for (const auto& e : study.environments) {
         if (e.name == study.baseline) continue;
-        const SummaryRow* r = find(rows, "reach", e.name, p.target, "all");
+        const SummaryRow* r = find(rows, TaskKind::kReach, e.name, p.target, "all");
         o << " " << (b ? fixed(b->time_mean_s, 2) : "–") << " → " << (r ? fixed(r->time_mean_s, 2) : "–") << " ("
           << (r ? pct(r->time_reduction_pct) : "–") << ") |";
       }
@@ -312,7 +313,7 @@ std::string summary_md(const StudySpec& study, const std::vector<SummaryRow>& ro
     for (const auto& e : study.environments) {
       std::vector<double> c;
       for (const auto& r : rows)
-        if (r.task == "reach" && r.environment == e.name && r.profile == "all") c.push_back(r.collisions_mean);
+        if (r.task == TaskKind::kReach && r.environment == e.name && r.profile == "all") c.push_back(r.collisions_mean);
       o << " " << e.name << " " << fixed(mean_of(c), 2) << ";";
     }
     o << " (mean over targets).\n";
@@ -330,7 +331,7 @@ std::string comparison_csv(const StudySpec& study, const std::vector<SummaryRow>
     o += std::string("paper001,") + p.target + ",with," + format_double(p.p001_with_s) + ",,\n";
   }
   for (const auto& r : rows)
-    if (r.task == "reach" && r.profile == "all")
+    if (r.task == TaskKind::kReach && r.profile == "all")
       o += "simulated," + r.target + "," + r.environment + "," + cell(r.time_mean_s) + "," + cell(r.time_sd_s) + "," +
            cell(r.collisions_mean) + "\n";
   (void)study;

@@ -26,7 +26,9 @@ struct TextTable {
 TextTable parse_text_csv(const std::string& text, const std::string& where);
 
 struct TrialRow {
-  std::string id, task, operator_name, profile, target, environment;
+  std::string id;
+  TaskKind task = TaskKind::kReach;
+  std::string operator_name, profile, target, environment;
   int repetition = 0;
   long seed = 0;
   bool reached = false;
@@ -43,7 +45,8 @@ struct TrialRow {
 std::vector<TrialRow> parse_trials(const std::string& trials_csv_text, const std::string& where);
 
 struct SummaryRow {
-  std::string task, environment, target, profile;
+  TaskKind task = TaskKind::kReach;
+  std::string environment, target, profile;
   int trials = 0, reached = 0;
   double time_mean_s = 0, time_sd_s = 0;  // NaN when no trial reached
   double collisions_mean = 0, collisions_sd = 0;

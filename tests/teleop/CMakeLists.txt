@@ -47,3 +47,7 @@ foreach(f IN LISTS pcavr_scenarios)
 endforeach()
 add_test(NAME golden.study_quick COMMAND bash ${pcavr_golden} file study_quick/summary.csv ${CMAKE_BINARY_DIR}/study_quick/summary.csv)
 set_tests_properties(golden.study_quick PROPERTIES FIXTURES_REQUIRED study_quick)
+
+# The loop stays simple enough to change safely: no function in src/teleop longer than 80 lines.
+file(GLOB pcavr_teleop_cpp CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/teleop/*.cpp)
+add_test(NAME teleop.function_lengths COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/function_lengths -n 80 ${pcavr_teleop_cpp})

@@ -293,7 +293,7 @@ TEST(StudyFile, DefaultPaperStudyHas600TaskIITrials) {
   EXPECT_EQ(trials.size(), 600u);
   std::map<std::string, int> per_profile;
   for (const auto& t : trials) {
-    EXPECT_EQ(t.task, "reach");
+    EXPECT_EQ(t.task, TaskKind::kReach);
     ++per_profile[t.profile];
   }
   EXPECT_EQ(per_profile["experienced"], 300);
