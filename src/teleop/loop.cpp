@@ -85,10 +85,9 @@ void step(const LoopModel& m, LoopState& s) {
   const SlaveOutput slave = slave_end(m.slave, s.slave, out.proxy_m);
   s.task->observe(t, ree, out.proxy_m, rendering);
   metrics_step(s.metrics, {ree, out.proxy_m, slave.target_m, out.f_device_N, s.constraints.tick.device.guidance_N, rendering});
-  const TickRecord row{t, master.hip_base_m, out.proxy_m, ree, out.f_regional_N, out.f_attractive_N, out.f_repulsive_N,
-                       out.f_device_N, Vec3::Zero(), out.in_contact, slave.collision};
-  record_step(m.recording, s.recording, world, row, s.sensing.cloud.cloud, s.tick);
-  s.last = row;
+  s.last = TickRecord{t, master.hip_base_m, out.proxy_m, ree, out.f_regional_N, out.f_attractive_N, out.f_repulsive_N,
+                      out.f_device_N, Vec3::Zero(), out.in_contact, slave.collision};
+  record_step(m.recording, s.recording, world, s.last, s.sensing.cloud.cloud, s.tick);
   ++s.tick;
   s.done = s.tick >= m.ticks || (m.stop_when_done && s.task->finished(master.done));
 }

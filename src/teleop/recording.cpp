@@ -24,13 +24,13 @@ RecordingState make_recording_state(const RecordingModel& model, const sim::Worl
   return s;
 }
 
-void record_step(const RecordingModel& model, RecordingState& s, sim::World& world, TickRecord row,
+void record_step(const RecordingModel& model, RecordingState& s, sim::World& world, const TickRecord& row,
                  const cloud::PointCloud& cloud, long tick) {
   if (s.video && tick % model.video_every_ticks == 0)
     s.video->frame(world, cloud, row.hip_m, row.proxy_m, row.f_device_N, row.t_s);
   if (!model.trajectory) return;
-  row.f_contact_N = model.target_body >= 0 ? sim::arm_contact_force_base_N(world, model.target_body) : Vec3::Zero();
   s.trajectory.push_back(row);
+  if (model.target_body >= 0) s.trajectory.back().f_contact_N = sim::arm_contact_force_base_N(world, model.target_body);
 }
 
 void finish_recording(RecordingState& s) {

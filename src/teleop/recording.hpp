@@ -46,7 +46,7 @@ RecordingState make_recording_state(const RecordingModel& model, const sim::Worl
 
 // Tick `tick`'s row (its f_contact_N is read from the world here) and, every video_every_ticks,
 // a video frame of the world's current state.
-void record_step(const RecordingModel& model, RecordingState& state, sim::World& world, TickRecord row,
+void record_step(const RecordingModel& model, RecordingState& state, sim::World& world, const TickRecord& row,
                  const cloud::PointCloud& cloud, long tick);
 // Closes the video file (moves it into place).
 void finish_recording(RecordingState& state);
