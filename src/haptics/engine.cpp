@@ -222,7 +222,16 @@ double sweep_sphere(const SpatialIndex& index, std::uint32_t mask, const Vec3& p
   SweepSink sink(p0_m, d_m, r_m);
   const double L = d_m.norm();
   if (!(L > 0)) return 2.0;
-  index.radius_query(to_f(p0_m + 0.5 * d_m), static_cast<float>(0.5 * L + r_m + 1e-6), mask, sink);
+  // The segment in chunks of 2 r, each queried with the ball that holds its swept capsule, in
+  // order. A point whose first contact lies in chunk k is in chunk k's ball, so the first chunk
+  // that holds a contact before its own end holds the first contact of the whole sweep: the sweep
+  // ends there, and its cost does not grow with how far the goal (the HIP) lies behind the surface.
+  const int chunks = r_m > 0 ? std::max(1, static_cast<int>(std::ceil(L / (2 * r_m)))) : 1;
+  for (int k = 0; k < chunks; ++k) {
+    const double t0 = static_cast<double>(k) / chunks, t1 = static_cast<double>(k + 1) / chunks;
+    index.radius_query(to_f(p0_m + (0.5 * (t0 + t1)) * d_m), static_cast<float>(0.5 * (t1 - t0) * L + r_m + 1e-6), mask, sink);
+    if (sink.t_hit <= t1) break;
+  }
   if (start_clearance_m) *start_clearance_m = sink.min_d2 < 1e299 ? std::sqrt(sink.min_d2) : r_m + 1;
   if (sink.t_hit <= 1.0 && hit_m) *hit_m = sink.hit;
   return sink.t_hit <= 1.0 ? sink.t_hit : 2.0;
