@@ -54,8 +54,6 @@ namespace {
 class ReachTask : public Task {
  public:
   ReachTask(const Vec3& goal_m, const TaskSettings& s) : Task(goal_m, s) {}
-  bool render_contact(sim::World&, const Vec3&, haptics::TickOutput&) override { return false; }
-  bool finished(bool operator_done) const override { return reached_s() >= 0 && operator_done; }
 
  protected:
   double slave_distance_m(const Vec3& ree_base_m, bool) const override { return (ree_base_m - goal_m()).norm(); }
@@ -89,8 +87,6 @@ class PressTask : public Task {
     k_hat_N_per_m_ = pt.theta_hat.z();
     return true;
   }
-
-  bool finished(bool operator_done) const override { return reached_s() >= 0 && operator_done; }
 
   void finish(RunMetrics& m) const override {
     m.contact_onset_s = contact_.onset_s();

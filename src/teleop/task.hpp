@@ -33,14 +33,15 @@ class Task {
   virtual std::vector<std::string> unforbidden_bodies() const { return {}; }
 
   // After World::begin_step(), with this tick's HIP: a task that renders a contact replaces the
-  // constraints' forces in `out` with it and returns true while it does.
-  virtual bool render_contact(sim::World& world, const Vec3& hip_base_m, haptics::TickOutput& out) = 0;
+  // constraints' forces in `out` with it and returns true while it does (by default: none).
+  virtual bool render_contact(sim::World&, const Vec3& /*hip_base_m*/, haptics::TickOutput& /*out*/) { return false; }
   // Success bookkeeping at the end of a tick: slave tool, proxy, and whether a contact was rendered.
   void observe(double t_s, const Vec3& ree_base_m, const Vec3& proxy_base_m, bool rendering);
   double reached_s() const { return slave_.reached_s; }        // slave tool dwelt at the goal (-1: not yet)
   double proxy_reached_s() const { return proxy_.reached_s; }  // the same for the proxy
-  // The run may end: the task's success rule and the operator's own judgement.
-  virtual bool finished(bool operator_done) const = 0;
+  // The run may end: the task's success rule and the operator's own judgement (by default: the
+  // slave tool dwelt at the goal and the operator is done).
+  virtual bool finished(bool operator_done) const { return reached_s() >= 0 && operator_done; }
   // Writes the metrics only this task has.
   virtual void finish(RunMetrics&) const {}
 
