@@ -4,6 +4,14 @@
 //                                     HIP path that stays within R_l of obstacle surfaces
 // The tick benchmark times every tick and reports its median and 99th percentile (µs) as
 // counters tick_median_us / tick_p99_us, besides Google Benchmark's mean time per iteration.
+// Issue 14, benchmarks that look like the work, on a Kinect-like cloud (bench/kinect_like_cloud.hpp:
+// camera at the origin, table and boxes at 0.6-1.0 m, floor, far wall, the Kinect depth model,
+// dropouts) and on the work cell's own synthetic-Kinect cloud:
+//   BM_HapticTick/<backend>/<pixels>/<path>         pixels 76800 (320x240) or 307200 (640x480)
+//   BM_HapticTick/<backend>/kinect_workcell/<path>  the cloud of KinectCloudEngine.* (slide, push)
+// with path tour (the path above), slide, push or corner (see the path functions). These run a
+// fixed number of whole laps (the same ticks for every back-end) after an untimed lead-in, and
+// report tick_median_us, tick_mean_us, tick_p99_us, contact_frac and max_hip_proxy_m.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -16,8 +24,11 @@
 #include <string>
 #include <vector>
 
+#include "bench/kinect_like_cloud.hpp"
+#include "core/files.hpp"
 #include "core/simd.hpp"
 #include "haptics/engine.hpp"
+#include "sensor/frame_pipeline.hpp"
 #include "haptics/procedural_cloud.hpp"
 #include "haptics/surface_kernel.hpp"
 
@@ -119,6 +130,200 @@ void BM_HapticTick(benchmark::State& state, std::string backend) {
   state.counters["path_within_Rl"] = double(near) / double(path.size());
 }
 
+// ---- Issue 14: paths that look like the work, on Kinect-like clouds -------------------------
+
+// A HIP path: `lead_in` runs untimed (from free space onto the path's start), then `lap` repeats.
+struct HipPath {
+  std::vector<Vec3> lead_in, lap;
+  std::size_t part2 = 0;  // corner: the lap's ticks from here on are the slot part (0: one part)
+};
+
+// Straight pieces through `wp` at `step_m` per tick (the last waypoint is not repeated).
+void append_lines(std::vector<Vec3>& p, const std::vector<Vec3>& wp, double step_m) {
+  for (std::size_t i = 0; i + 1 < wp.size(); ++i) {
+    const int n = std::max(1, static_cast<int>(std::lround((wp[i + 1] - wp[i]).norm() / step_m)));
+    for (int k = 0; k < n; ++k) p.push_back(wp[i] + (wp[i + 1] - wp[i]) * (double(k) / n));
+  }
+}
+
+// slide: the HIP 3 cm inside a surface (`top_z`, normal +z), moving 5 cm/s (0.05 mm per tick)
+// along it from `a` to `b` and back; the proxy slides on the surface.
+HipPath slide_path(const Vec3& a_on_surface, const Vec3& b_on_surface) {
+  HipPath h;
+  const Vec3 in(0, 0, -0.03);
+  append_lines(h.lead_in, {a_on_surface + Vec3(0, 0, 0.05), a_on_surface + in}, 0.0004);
+  append_lines(h.lap, {a_on_surface + in, b_on_surface + in, a_on_surface + in}, 0.00005);
+  return h;
+}
+
+// push: the proxy rests on a top face (centre `c`, surface z = c.z) while the operator pushes the
+// HIP down to 0.5 m behind it at 0.5 m/s, holds 0.5 s and comes back (2.5 s per lap), circling
+// 1 cm about the centre at 2 Hz all along (so the resting proxy also slides).
+HipPath push_path(const Vec3& c) {
+  HipPath h;
+  const double rc = 0.011, r = 0.01;
+  const int lap = 2500;
+  for (int k = 0; k < lap; ++k) {
+    const double depth = 0.005 + 0.5 * (k < 1000 ? k / 1000.0 : k < 1500 ? 1.0 : (lap - k) / 1000.0);
+    const double a = 2 * M_PI * k / 500.0;
+    h.lap.push_back(c + Vec3(r * std::cos(a), r * std::sin(a), rc - depth));
+  }
+  append_lines(h.lead_in, {h.lap[0] + Vec3(0, 0, 0.05), h.lap[0]}, 0.0004);
+  return h;
+}
+
+// corner (Kinect-like scene, table frame): (1) into the concave corner of the L wall (its +x
+// face, its -y face and the table), the HIP 1 cm past the corner point along each axis (2.1 cm
+// past the resting proxy), circling 1 cm there for 1 s while pressing; out again; (2) round the
+// slot boxes and into the 3 cm slot between them from its open front, the HIP 1.1 cm under the
+// resting height, zig-zagging +-1.5 cm across the slot (1.1 cm past either wall of the 8 mm play)
+// every 2 cm while moving 5 cm/s along it, 6 cm in and back out; (3) back to the start.
+HipPath corner_path(const testing::KinectLikeScene& sc) {
+  HipPath h;
+  const Vec3 K = sc.corner_m;
+  const Vec3 S1 = K + Vec3(0.05, -0.05, 0.05), P = K + Vec3(-0.01, 0.01, -0.01);
+  append_lines(h.lead_in, {S1 + Vec3(0, -0.03, 0.03), S1}, 0.0004);
+  append_lines(h.lap, {S1, P}, 0.0002);
+  const Vec3 n = Vec3(1, -1, 1).normalized(), e1 = Vec3(1, 1, 0).normalized(), e2 = n.cross(e1);
+  for (int k = 0; k < 1000; ++k) {
+    const double a = 2 * M_PI * k / 500.0;
+    h.lap.push_back(P + 0.01 * (std::sin(a) * e1 + (1 - std::cos(a)) * e2));
+  }
+  const double xm = 0.5 * (sc.slot_lo_x + sc.slot_hi_x);
+  const Vec3 T1(xm, sc.slot_front_y - 0.04, 0.0), W(S1.x(), T1.y(), 0.05);
+  append_lines(h.lap, {P, S1, W, T1}, 0.0002);
+  h.part2 = h.lap.size();
+  for (const int dir : {1, -1}) {
+    const int m = 2000;  // 10 cm at 0.05 mm per tick
+    for (int k = 0; k < m; ++k) {
+      const double s = 0.10 * (dir > 0 ? double(k) / m : 1.0 - double(k) / m);
+      h.lap.push_back(Vec3(xm + 0.015 * std::sin(2 * M_PI * s / 0.02), T1.y() + s, T1.z()));
+    }
+  }
+  append_lines(h.lap, {T1, W, S1}, 0.0002);
+  return h;
+}
+
+HipPath map_path(HipPath h, const testing::KinectLikeScene& sc) {
+  for (auto* v : {&h.lead_in, &h.lap})
+    for (Vec3& p : *v) p = sc.to_cloud(p);
+  return h;
+}
+
+HipPath kinect_like_path(const std::string& name) {
+  const testing::KinectLikeScene sc;
+  if (name == "tour") return map_path({{}, obstacle_path()}, sc);
+  if (name == "slide") return map_path(slide_path(Vec3(0.10, -0.22, 0.0), Vec3(0.25, -0.22, 0.0)), sc);  // on the table
+  if (name == "push") return map_path(push_path(Vec3(0.125, -0.04, 0.10)), sc);  // on obstacle 2's top
+  return map_path(corner_path(sc), sc);
+}
+
+// The work cell (scenes/workcell.xml, base frame): the table top is z = -0.1; obstacle_red is the
+// box x 0.02..0.10, y -0.48..-0.40, top z = 0.06.
+HipPath workcell_path(const std::string& name) {
+  if (name == "slide") return slide_path(Vec3(0.08, -0.66, -0.1), Vec3(0.23, -0.66, -0.1));  // table, in front of the targets
+  return push_path(Vec3(0.06, -0.44, 0.06));
+}
+
+struct BenchCloud {
+  cloud::PointCloud cloud;
+  std::vector<cloud::Cluster> clusters;
+  std::vector<std::int32_t> target_labels;
+  std::string error;
+};
+
+const BenchCloud& bench_cloud(const std::string& key) {
+  static std::map<std::string, BenchCloud> cache;
+  auto it = cache.find(key);
+  if (it != cache.end()) return it->second;
+  BenchCloud b;
+  if (key == "kinect_workcell") {
+    // As KinectCloudEngine.* builds it: render, noise, marker registration (0.5 mm touch error),
+    // median, segmentation, self-filter; about 79,000 points.
+    try {
+      sim::World world = sim::World::load(resolve_data_path("scenes/workcell.xml").string());
+      world.reset();
+      mj_forward(world.model(), world.data());
+      sensor::PipelineSettings s = sensor::load_pipeline_settings(resolve_data_path("config/sensor/kinect_v1.yaml").string());
+      s.touch_sigma_m = 0.0005;
+      sensor::FramePipeline pipeline(world, s);
+      Rng rng = make_rng(11);
+      sensor::FrameResult frame;
+      pipeline.process(world, rng, frame);
+      b.cloud = std::move(frame.cloud);
+      b.clusters = std::move(frame.clusters);
+    } catch (const std::exception& e) {
+      b.error = std::string("kinect_workcell cloud: ") + e.what();
+    }
+  } else {
+    const int px = std::stoi(key);
+    b.cloud = testing::kinect_like_cloud(px == 76800 ? 320 : 640, px == 76800 ? 240 : 480, 42).cloud;
+    b.target_labels = {4};
+  }
+  return cache.emplace(key, std::move(b)).first->second;
+}
+
+void BM_HapticTickPath(benchmark::State& state, std::string backend, std::string cloud_key, std::string path_name) {
+  const BenchCloud& c = bench_cloud(cloud_key);
+  if (!c.error.empty()) {
+    state.SkipWithError(c.error.c_str());
+    for (auto _ : state) {
+    }
+    return;
+  }
+  haptics::ConstraintModel model(settings_for(backend));
+  model.set_target_labels(c.target_labels);
+  model.update_cloud(c.cloud, c.clusters);
+  const HipPath path = cloud_key == "kinect_workcell" ? workcell_path(path_name) : kinect_like_path(path_name);
+  const std::vector<Vec3>& lap = path.lap;
+  int near = 0;
+  for (const Vec3& h : lap) near += haptics::nearest_distance(model.index(), model.obstacle_mask(), h, 0.05) <= 0.05;
+  haptics::ConstraintState st;
+  haptics::TickOutput out;
+  for (const Vec3& h : path.lead_in) haptics::tick(model, st, h, out);  // untimed: onto the path's start
+  std::vector<double> us;
+  us.reserve(static_cast<std::size_t>(state.max_iterations));
+  std::size_t k = 0;
+  long contacts = 0, predictions = 0, slides = 0, contacts2 = 0, ticks2 = 0;
+  double max_gap = 0, sum_gap = 0;
+  for (auto _ : state) {
+    const auto t0 = std::chrono::steady_clock::now();
+    haptics::tick(model, st, lap[k], out);
+    const auto t1 = std::chrono::steady_clock::now();
+    benchmark::DoNotOptimize(out);
+    us.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
+    contacts += out.in_contact;
+    predictions += out.predictions;
+    slides += out.slide_iterations;
+    const double gap = (lap[k] - out.proxy_m).norm();
+    max_gap = std::max(max_gap, gap);
+    sum_gap += gap;
+    if (path.part2 && k >= path.part2) ++ticks2, contacts2 += out.in_contact;
+    k = (k + 1) % lap.size();
+  }
+  const double ticks = static_cast<double>(us.size());
+  state.counters["laps"] = ticks / double(lap.size());
+  state.counters["points"] = static_cast<double>(model.build_stats().points);
+  double sum = 0;
+  for (const double u : us) sum += u;
+  std::sort(us.begin(), us.end());
+  if (!us.empty()) {
+    state.counters["tick_median_us"] = us[us.size() / 2];
+    state.counters["tick_mean_us"] = sum / ticks;
+    state.counters["tick_p99_us"] = us[std::min(us.size() - 1, us.size() * 99 / 100)];
+  }
+  state.counters["contact_frac"] = ticks > 0 ? double(contacts) / ticks : 0;
+  state.counters["max_hip_proxy_m"] = max_gap;
+  state.counters["mean_hip_proxy_m"] = ticks > 0 ? sum_gap / ticks : 0;
+  if (path.part2) {  // corner: contact in the L corner part and in the slot part
+    state.counters["contact_frac_corner"] = double(contacts - contacts2) / std::max(1.0, ticks - double(ticks2));
+    state.counters["contact_frac_slot"] = double(contacts2) / std::max(1.0, double(ticks2));
+  }
+  state.counters["slides_per_tick"] = ticks > 0 ? double(slides) / ticks : 0;
+  state.counters["pred_per_tick"] = ticks > 0 ? double(predictions) / ticks : 0;
+  state.counters["path_within_Rl"] = double(near) / double(lap.size());
+}
+
 // One build of the implicit-surface kernel (exact: double sums; fast: float per run) over a run of `points` candidates within 6 cm of the
 // query, of which those within 5 cm count (as in a guidance query): time per candidate.
 void BM_SurfaceKernel(benchmark::State& state, haptics::detail::AccumulateFn kernel, bool precise) {
@@ -153,6 +358,21 @@ void register_all() {
     benchmark::RegisterBenchmark(("BM_HapticTick/" + b).c_str(), BM_HapticTick, b)
         ->Arg(76800)->Arg(307200)->Unit(benchmark::kMicrosecond);
   }
+  // Issue 14: whole laps, at least 6,000 ticks per run (push: one lap of 2,500, its ticks are
+  // slow), the same for every back-end.
+  const auto iterations = [](std::size_t lap) {
+    return static_cast<benchmark::IterationCount>(lap * (lap >= 2500 ? 1 : (6000 + lap - 1) / lap));
+  };
+  for (const std::string pts : {"76800", "307200"})
+    for (const std::string path : {"tour", "slide", "push", "corner"})
+      for (const std::string b : {"pcavr", "pcl_kdtree", "pcl_octree"})
+        benchmark::RegisterBenchmark(("BM_HapticTick/" + b + "/" + pts + "/" + path).c_str(), BM_HapticTickPath, b, pts, path)
+            ->Iterations(iterations(kinect_like_path(path).lap.size()))->Unit(benchmark::kMicrosecond);
+  for (const std::string path : {"slide", "push"})
+    for (const std::string b : {"pcavr", "pcl_kdtree", "pcl_octree"})
+      benchmark::RegisterBenchmark(("BM_HapticTick/" + b + "/kinect_workcell/" + path).c_str(), BM_HapticTickPath, b,
+                                   std::string("kinect_workcell"), path)
+          ->Iterations(iterations(workcell_path(path).lap.size()))->Unit(benchmark::kMicrosecond);
 }
 
 }  // namespace
