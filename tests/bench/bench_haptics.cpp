@@ -285,7 +285,7 @@ void BM_HapticTickPath(benchmark::State& state, std::string backend, std::string
   us.reserve(static_cast<std::size_t>(state.max_iterations));
   std::size_t k = 0;
   long contacts = 0, predictions = 0, slides = 0, contacts2 = 0, ticks2 = 0;
-  double max_gap = 0, sum_gap = 0;
+  double max_gap = 0, sum_gap = 0, sum_xy = 0, max_gap_at = 0;
   for (auto _ : state) {
     const auto t0 = std::chrono::steady_clock::now();
     haptics::tick(model, st, lap[k], out);
@@ -296,8 +296,9 @@ void BM_HapticTickPath(benchmark::State& state, std::string backend, std::string
     predictions += out.predictions;
     slides += out.slide_iterations;
     const double gap = (lap[k] - out.proxy_m).norm();
-    max_gap = std::max(max_gap, gap);
+    if (gap > max_gap) max_gap = gap, max_gap_at = double(k) / double(lap.size());
     sum_gap += gap;
+    sum_xy += (lap[k] - out.proxy_m).head<2>().norm();  // slide, push: the lag along the surface (normal +z)
     if (path.part2 && k >= path.part2) ++ticks2, contacts2 += out.in_contact;
     k = (k + 1) % lap.size();
   }
@@ -315,6 +316,8 @@ void BM_HapticTickPath(benchmark::State& state, std::string backend, std::string
   state.counters["contact_frac"] = ticks > 0 ? double(contacts) / ticks : 0;
   state.counters["max_hip_proxy_m"] = max_gap;
   state.counters["mean_hip_proxy_m"] = ticks > 0 ? sum_gap / ticks : 0;
+  state.counters["mean_xy_lag_m"] = ticks > 0 ? sum_xy / ticks : 0;
+  state.counters["max_gap_at_lap"] = max_gap_at;  // where in the lap (0..1) the HIP was farthest from the proxy
   if (path.part2) {  // corner: contact in the L corner part and in the slot part
     state.counters["contact_frac_corner"] = double(contacts - contacts2) / std::max(1.0, ticks - double(ticks2));
     state.counters["contact_frac_slot"] = double(contacts2) / std::max(1.0, double(ticks2));
