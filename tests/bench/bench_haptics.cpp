@@ -4,7 +4,7 @@
 //                                     HIP path that stays within R_l of obstacle surfaces
 // The tick benchmark times every tick and reports its median and 99th percentile (µs) as
 // counters tick_median_us / tick_p99_us, besides Google Benchmark's mean time per iteration.
-// Issue 14, benchmarks that look like the work, on a Kinect-like cloud (bench/kinect_like_cloud.hpp:
+// Issue 14, benchmarks that look like the work, on a Kinect-like cloud (haptics/kinect_like_cloud.hpp:
 // camera at the origin, table and boxes at 0.6-1.0 m, floor, far wall, the Kinect depth model,
 // dropouts) and on the work cell's own synthetic-Kinect cloud:
 //   BM_HapticTick/<backend>/<pixels>/<path>         pixels 76800 (320x240) or 307200 (640x480)
@@ -24,7 +24,7 @@
 #include <string>
 #include <vector>
 
-#include "bench/kinect_like_cloud.hpp"
+#include "haptics/kinect_like_cloud.hpp"
 #include "core/files.hpp"
 #include "core/simd.hpp"
 #include "haptics/engine.hpp"
@@ -135,7 +135,9 @@ void BM_HapticTick(benchmark::State& state, std::string backend) {
 // A HIP path: `lead_in` runs untimed (from free space onto the path's start), then `lap` repeats.
 struct HipPath {
   std::vector<Vec3> lead_in, lap;
-  std::size_t part2 = 0;  // corner: the lap's ticks from here on are the slot part (0: one part)
+  // corner: the lap's ticks [press_begin, press_end) press into the L corner, [slot_begin,
+  // slot_end) are in the slot (all 0 for the other paths).
+  std::size_t press_begin = 0, press_end = 0, slot_begin = 0, slot_end = 0;
 };
 
 // Straight pieces through `wp` at `step_m` per tick (the last waypoint is not repeated).
@@ -184,15 +186,17 @@ HipPath corner_path(const testing::KinectLikeScene& sc) {
   const Vec3 S1 = K + Vec3(0.05, -0.05, 0.05), P = K + Vec3(-0.01, 0.01, -0.01);
   append_lines(h.lead_in, {S1 + Vec3(0, -0.03, 0.03), S1}, 0.0004);
   append_lines(h.lap, {S1, P}, 0.0002);
+  h.press_begin = h.lap.size();
   const Vec3 n = Vec3(1, -1, 1).normalized(), e1 = Vec3(1, 1, 0).normalized(), e2 = n.cross(e1);
   for (int k = 0; k < 1000; ++k) {
     const double a = 2 * M_PI * k / 500.0;
     h.lap.push_back(P + 0.01 * (std::sin(a) * e1 + (1 - std::cos(a)) * e2));
   }
+  h.press_end = h.lap.size();
   const double xm = 0.5 * (sc.slot_lo_x + sc.slot_hi_x);
   const Vec3 T1(xm, sc.slot_front_y - 0.04, 0.0), W(S1.x(), T1.y(), 0.05);
   append_lines(h.lap, {P, S1, W, T1}, 0.0002);
-  h.part2 = h.lap.size();
+  h.slot_begin = h.lap.size();
   for (const int dir : {1, -1}) {
     const int m = 2000;  // 10 cm at 0.05 mm per tick
     for (int k = 0; k < m; ++k) {
@@ -200,6 +204,7 @@ HipPath corner_path(const testing::KinectLikeScene& sc) {
       h.lap.push_back(Vec3(xm + 0.015 * std::sin(2 * M_PI * s / 0.02), T1.y() + s, T1.z()));
     }
   }
+  h.slot_end = h.lap.size();
   append_lines(h.lap, {T1, W, S1}, 0.0002);
   return h;
 }
@@ -284,7 +289,7 @@ void BM_HapticTickPath(benchmark::State& state, std::string backend, std::string
   std::vector<double> us;
   us.reserve(static_cast<std::size_t>(state.max_iterations));
   std::size_t k = 0;
-  long contacts = 0, predictions = 0, slides = 0, contacts2 = 0, ticks2 = 0;
+  long contacts = 0, predictions = 0, slides = 0, press_contacts = 0, press_ticks = 0, slot_contacts = 0, slot_ticks = 0;
   double max_gap = 0, sum_gap = 0, sum_xy = 0, max_gap_at = 0;
   for (auto _ : state) {
     const auto t0 = std::chrono::steady_clock::now();
@@ -299,7 +304,8 @@ void BM_HapticTickPath(benchmark::State& state, std::string backend, std::string
     if (gap > max_gap) max_gap = gap, max_gap_at = double(k) / double(lap.size());
     sum_gap += gap;
     sum_xy += (lap[k] - out.proxy_m).head<2>().norm();  // slide, push: the lag along the surface (normal +z)
-    if (path.part2 && k >= path.part2) ++ticks2, contacts2 += out.in_contact;
+    if (k >= path.press_begin && k < path.press_end) ++press_ticks, press_contacts += out.in_contact;
+    if (k >= path.slot_begin && k < path.slot_end) ++slot_ticks, slot_contacts += out.in_contact;
     k = (k + 1) % lap.size();
   }
   const double ticks = static_cast<double>(us.size());
@@ -318,10 +324,8 @@ void BM_HapticTickPath(benchmark::State& state, std::string backend, std::string
   state.counters["mean_hip_proxy_m"] = ticks > 0 ? sum_gap / ticks : 0;
   state.counters["mean_xy_lag_m"] = ticks > 0 ? sum_xy / ticks : 0;
   state.counters["max_gap_at_lap"] = max_gap_at;  // where in the lap (0..1) the HIP was farthest from the proxy
-  if (path.part2) {  // corner: contact in the L corner part and in the slot part
-    state.counters["contact_frac_corner"] = double(contacts - contacts2) / std::max(1.0, ticks - double(ticks2));
-    state.counters["contact_frac_slot"] = double(contacts2) / std::max(1.0, double(ticks2));
-  }
+  if (press_ticks) state.counters["contact_frac_press"] = double(press_contacts) / double(press_ticks);  // corner: pressing into the L corner
+  if (slot_ticks) state.counters["contact_frac_slot"] = double(slot_contacts) / double(slot_ticks);      // corner: in the slot
   state.counters["slides_per_tick"] = ticks > 0 ? double(slides) / ticks : 0;
   state.counters["pred_per_tick"] = ticks > 0 ? double(predictions) / ticks : 0;
   state.counters["path_within_Rl"] = double(near) / double(lap.size());

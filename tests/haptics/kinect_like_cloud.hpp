@@ -28,18 +28,18 @@ namespace pcavr::testing {
 
 struct KinectLikeScene {
   // TableScene's obstacles (the tour path is laid out around them), and three more for the
-  // corner path: an L-shaped wall (label 6) whose inner corner (x = -0.39, y = -0.15, z = 0: its
+  // corner path: an L-shaped wall (label 6) whose inner corner (x = -0.39, y = -0.07, z = 0: its
   // +x face, its -y face and the table) opens towards the camera, and two boxes (labels 7 and 8)
-  // 3 cm apart (the slot x -0.22..-0.19), their long sides along y.
+  // 3 cm apart (the slot x -0.22..-0.19, open towards the camera), their long sides along y.
   TableScene objects;
   std::vector<SceneBox> extra = {
-      {Vec3(-0.42, -0.15, 0.0), Vec3(-0.28, -0.12, 0.08), 6},  // L: back wall (face y = -0.15 towards the camera)
-      {Vec3(-0.42, -0.26, 0.0), Vec3(-0.39, -0.12, 0.08), 6},  // L: side wall (face x = -0.39 towards the camera)
-      {Vec3(-0.28, -0.27, 0.0), Vec3(-0.22, -0.19, 0.10), 7},  // slot: left box (inner face x = -0.22)
-      {Vec3(-0.19, -0.27, 0.0), Vec3(-0.12, -0.19, 0.10), 8},  // slot: right box (inner face x = -0.19)
+      {Vec3(-0.42, -0.07, 0.0), Vec3(-0.28, -0.04, 0.08), 6},  // L: back wall (face y = -0.07 towards the camera)
+      {Vec3(-0.42, -0.18, 0.0), Vec3(-0.39, -0.04, 0.08), 6},  // L: side wall (face x = -0.39 towards the camera)
+      {Vec3(-0.28, -0.19, 0.0), Vec3(-0.22, -0.11, 0.08), 7},  // slot: left box (inner face x = -0.22)
+      {Vec3(-0.19, -0.19, 0.0), Vec3(-0.12, -0.11, 0.08), 8},  // slot: right box (inner face x = -0.19)
   };
-  Vec3 corner_m = Vec3(-0.39, -0.15, 0.0);
-  double slot_lo_x = -0.22, slot_hi_x = -0.19, slot_front_y = -0.27, slot_back_y = -0.19;
+  Vec3 corner_m = Vec3(-0.39, -0.07, 0.0);
+  double slot_lo_x = -0.22, slot_hi_x = -0.19, slot_front_y = -0.19, slot_back_y = -0.11;
   SceneBox table = {Vec3(-0.45, -0.35, -0.03), Vec3(0.45, 0.40, 0.0), cloud::kLabelNone};
   double floor_z_m = -0.75;  // the room's floor, 0.75 m below the table top
   double wall_y_m = 3.0;     // far background wall (about 3.5 m from the camera)
