@@ -148,7 +148,7 @@ void append_lines(std::vector<Vec3>& p, const std::vector<Vec3>& wp, double step
   }
 }
 
-// slide: the HIP 3 cm inside a surface (`top_z`, normal +z), moving 5 cm/s (0.05 mm per tick)
+// slide: the HIP 3 cm inside a surface (normal +z), moving 5 cm/s (0.05 mm per tick)
 // along it from `a` to `b` and back; the proxy slides on the surface.
 HipPath slide_path(const Vec3& a_on_surface, const Vec3& b_on_surface) {
   HipPath h;
