@@ -17,6 +17,7 @@ using cloud::SpatialIndex;
 namespace {
 
 constexpr double kEps_m = 1e-6;  // proxy stops this far short of a contact
+constexpr double kMaxSlide_m = 0.01;  // longest slide step: 10 m/s at 1 kHz, far above any hand
 constexpr double kSmoothNormalCos = 0.9;  // implicit vs exact contact normal within ~25 deg
 // Guidance sums in float lanes: its force moves ~0.04 uN per nm (see SumPrecision).
 constexpr SumPrecision kGuidance = SumPrecision::kFast;
@@ -450,7 +451,11 @@ void tick(const ConstraintModel& model, ConstraintState& st, const Vec3& hip_in,
     if (slot == n_planes) ++n_planes;
     Vec3 g;
     if (!project_to_planes(hip, planes, n_planes, &g)) break;
-    goal = g;
+    // A bounded slide: at most kMaxSlide_m per step towards the projected HIP. A HIP far behind a
+    // plane whose normal is tilted (a noisy point at the side of the sphere) projects far along
+    // it; the proxy gets there over the next steps and ticks instead of in one long sweep.
+    const Vec3 step = g - p;
+    goal = step.norm() > kMaxSlide_m ? Vec3(p + (kMaxSlide_m / step.norm()) * step) : g;
   }
   if (contact) ++st.contact_ticks;
 
