@@ -18,6 +18,7 @@
 #include <cstdlib>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <utility>
 #include <memory>
@@ -86,6 +87,34 @@ void BM_IndexBuild(benchmark::State& state, std::string backend) {
     benchmark::DoNotOptimize(st);
   }
   state.counters["points"] = static_cast<double>(c.size());
+}
+
+// Issue 14: the index build on frames that look like a capture: the Kinect-like 640x480 frame
+// with its far wall at 3 m or 9.5 m beyond the table (a cloud spanning 0.5-10 m), its dropouts
+// kept as NaN points, as an organised cloud hands them over.
+void BM_IndexBuildFrame(benchmark::State& state, std::string backend, double wall_y_m) {
+  testing::KinectLikeScene scene;
+  scene.wall_y_m = wall_y_m;
+  const testing::KinectLikeCloud k = testing::kinect_like_cloud(640, 480, 42, scene);
+  std::vector<Eigen::Vector3f> p = k.cloud.p_m;
+  std::vector<std::uint8_t> slot(k.cloud.label.begin(), k.cloud.label.end());
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  for (std::size_t i = p.size(); i < k.pixels; ++i) {
+    p.emplace_back(nan, nan, nan);
+    slot.push_back(0);
+  }
+  const haptics::IndexSettings is = settings_for(backend).index;
+  auto index = cloud::make_spatial_index(cloud::parse_backend(backend, "bench"), is.cell_size_m, is.octree_resolution_m);
+  cloud::IndexBuildStats st;
+  for (auto _ : state) {
+    st = index->build(p, slot);
+    benchmark::DoNotOptimize(st);
+  }
+  float far = 0;
+  for (const auto& q : k.cloud.p_m) far = std::max(far, q.norm());
+  state.counters["points"] = static_cast<double>(st.points);
+  state.counters["nan_points"] = static_cast<double>(k.pixels - k.cloud.size());
+  state.counters["farthest_m"] = far;
 }
 
 void BM_HapticTick(benchmark::State& state, std::string backend) {
@@ -364,6 +393,10 @@ void register_all() {
         ->Arg(76800)->Arg(307200)->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark(("BM_HapticTick/" + b).c_str(), BM_HapticTick, b)
         ->Arg(76800)->Arg(307200)->Unit(benchmark::kMicrosecond);
+    for (const double wall : {3.0, 9.5})
+      benchmark::RegisterBenchmark(("BM_IndexBuild/" + b + "/frame_wall_" + (wall < 5 ? "3m" : "9.5m")).c_str(),
+                                   BM_IndexBuildFrame, b, wall)
+          ->Unit(benchmark::kMillisecond);
   }
   // Issue 14: whole laps, at least 6,000 ticks per run (push: one lap of 2,500, its ticks are
   // slow), the same for every back-end.
