@@ -17,6 +17,7 @@ using cloud::SpatialIndex;
 namespace {
 
 constexpr double kEps_m = 1e-6;  // proxy stops this far short of a contact
+constexpr double kMaxSweepChunks = 64;  // longest chunked sweep: 1.4 m at the default tool radius
 constexpr double kMaxSlide_m = 0.01;  // longest slide step: 10 m/s at 1 kHz, far above any hand
 constexpr double kSmoothNormalCos = 0.9;  // implicit vs exact contact normal within ~25 deg
 // Guidance sums in float lanes: its force moves ~0.04 uN per nm (see SumPrecision).
@@ -227,7 +228,10 @@ double sweep_sphere(const SpatialIndex& index, std::uint32_t mask, const Vec3& p
   // order. A point whose first contact lies in chunk k is in chunk k's ball, so the first chunk
   // that holds a contact before its own end holds the first contact of the whole sweep: the sweep
   // ends there, and its cost does not grow with how far the goal (the HIP) lies behind the surface.
-  const int chunks = r_m > 0 ? std::max(1, static_cast<int>(std::ceil(L / (2 * r_m)))) : 1;
+  // A segment of more than kMaxSweepChunks chunks (a HIP metres away) is one query, as before:
+  // a ball that large visits every occupied cell once, fewer queries than its chunks.
+  const double n_chunks = r_m > 0 ? std::ceil(L / (2 * r_m)) : 1.0;
+  const int chunks = n_chunks <= kMaxSweepChunks ? std::max(1, static_cast<int>(n_chunks)) : 1;
   for (int k = 0; k < chunks; ++k) {
     const double t0 = static_cast<double>(k) / chunks, t1 = static_cast<double>(k + 1) / chunks;
     index.radius_query(to_f(p0_m + (0.5 * (t0 + t1)) * d_m), static_cast<float>(0.5 * (t1 - t0) * L + r_m + 1e-6), mask, sink);

@@ -1,5 +1,5 @@
 // The sphere sweep against brute force over every point: the first contact of a sphere moving
-// along a segment, for segments up to 0.5 m long, on a dense Kinect-like table cloud.
+// along a segment up to 0.5 m long (chunked) or 3 m long (one query), on a dense Kinect-like cloud.
 #include <gtest/gtest.h>
 
 #include <random>
@@ -58,6 +58,16 @@ TEST(Sweep, FirstContactEqualsBruteForceForShortAndLongSegments) {
   }
   EXPECT_GT(hits, 100);
   EXPECT_GT(long_hits, 20);
+  // Beyond 64 chunks (a goal metres away) the sweep is one query: the same first contact.
+  for (int i = 0; i < 50; ++i) {
+    const Vec3 p0(u(rng), u(rng), 0.1 + std::abs(u(rng)));
+    const Vec3 d = Vec3(u(rng), u(rng), -1.0).normalized() * 3.0;
+    Vec3 hit;
+    const double t = sweep_sphere(model.index(), ~0u, p0, d, r, &hit);
+    const double want = brute_force_sweep(c, p0, d, r);
+    ASSERT_EQ(t > 1.0, want > 1.0) << "3 m segment " << i;
+    if (want <= 1.0) EXPECT_NEAR(t, want, 1e-9) << "3 m segment " << i;
+  }
 }
 
 }  // namespace
