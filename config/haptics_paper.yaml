@@ -11,6 +11,8 @@ regional:
   stiffness_N_per_m: 10.0       # K
   damping_N_s_per_m: 0.1        # B
   target_forbidden: true
+  seen_free_space:
+    mode: off                   # the papers constrain the tool by the points alone
 guidance:
   method: laff
   influence_radius_m: 0.05      # R_l

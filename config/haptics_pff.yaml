@@ -11,6 +11,12 @@ regional:
   target_forbidden: true        # paper 000 (Task II reaches the target area, never enters it)
   max_slide_iterations: 4
   slide_lift_m: 0.0002
+  seen_free_space:              # keep the tool in space the camera saw to be free (docs/constraints.md)
+    mode: depth_map             # off, depth_map, support (a seen object fills its column to the table), both
+    holes_forbidden: true       # a ray without a reading is unseen (small holes are filled first)
+    outside_frustum_forbidden: false
+    max_range_m: 0.0            # 0: no range limit along the rays
+    support_cell_m: 0.002
 guidance:
   method: pff                   # paper 001 robot-centred field: three concentric shells around the REE
   influence_radius_m: 0.05      # R_l (paper 000)

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <optional>
 #include <sstream>
 
 #include "app/args.hpp"
@@ -32,6 +33,17 @@ Vec3 parse_vec3(const std::string& text, const std::string& what) {
   return Vec3(v[0], v[1], v[2]);
 }
 
+// Which forbidden regions were applied, and why the depth map was not.
+std::string seen_free_summary(const haptics::ConstraintModel& model, const std::string& no_view) {
+  const haptics::SeenFreeSpace& u = model.unseen();
+  const auto mode = model.settings().regional.seen_free_space.mode;
+  std::string s = u.uses_depth_map() ? "points + depth map" : "points";
+  if (u.uses_support()) s += " + support columns";
+  const bool wanted = mode == haptics::SeenFreeMode::kDepthMap || mode == haptics::SeenFreeMode::kBoth;
+  if (wanted && !u.uses_depth_map()) s += " (no depth map: " + no_view + ")";
+  return s;
+}
+
 std::string fmt(double x) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.9g", x);
@@ -52,7 +64,8 @@ int run_probe(const std::vector<std::string>& argv) {
   const haptics::HapticsSettings settings = haptics::load_haptics_settings(config_file);
   const op::DeviceSpec device = op::device_preset(args.value("device", "geomagic_touch"));
   std::size_t dropped = 0;
-  const cloud::PointCloud cloud = cloud::read_pcd(cloud_file, &dropped);
+  cloud::PcdGrid grid;
+  const cloud::PointCloud cloud = cloud::read_pcd(cloud_file, &dropped, &grid);
   const ToolPath path = load_tool_path_csv(path_file);  // HIP path, cloud frame
   haptics::ConstraintModel model(settings, config_file);
   std::vector<std::int32_t> target_labels;
@@ -67,8 +80,13 @@ int run_probe(const std::vector<std::string>& argv) {
   if (args.has("target")) model.set_target(parse_vec3(args.value("target"), "--target"));
   const std::filesystem::path out_dir = args.value("out");
 
+  // An organised capture gives the seen free space too (its VIEWPOINT is the camera); an
+  // unorganised cloud, or one that is no pinhole projection of its grid, the points alone.
+  std::string no_view = "the cloud is not organised (HEIGHT 1)";
+  std::optional<cloud::DepthView> view;
+  if (grid.width > 0) view = cloud::view_from_organized(grid.width, grid.height, grid.p_m, grid.label, grid.T_cloud_sensor, &no_view);
   const auto b0 = std::chrono::steady_clock::now();
-  model.update_cloud(cloud);
+  model.update_cloud(cloud, {}, view ? &*view : nullptr);
   const double build_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - b0).count();
 
   const double dt = settings.tick_s;
@@ -84,7 +102,7 @@ int run_probe(const std::vector<std::string>& argv) {
       "f_attractive_x,f_attractive_y,f_attractive_z,f_repulsive_x,f_repulsive_y,f_repulsive_z,"
       "f_total_x,f_total_y,f_total_z\n";
   const double r_tool = settings.regional.tool_radius_m;
-  double max_pen = 0, max_force = 0, jitter_sq = 0;
+  double max_pen = 0, max_force = 0, jitter_sq = 0, max_behind = -1e300;
   Vec3 prev_f = Vec3::Zero();
   for (long k = 0; k < ticks; ++k) {
     const double t = path.t_s.front() + k * dt;
@@ -95,6 +113,7 @@ int run_probe(const std::vector<std::string>& argv) {
     tick_us.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
     const double d = haptics::nearest_distance(model.index(), model.forbidden_mask(), out.proxy_m, r_tool);
     max_pen = std::max(max_pen, r_tool - std::min(d, r_tool));
+    if (view) max_behind = std::max(max_behind, haptics::behind_measured_m(*view, out.proxy_m));
     max_force = std::max(max_force, out.f_device_N.norm());
     if (k > 0) jitter_sq += (out.f_device_N - prev_f).squaredNorm();
     prev_f = out.f_device_N;
@@ -122,6 +141,10 @@ int run_probe(const std::vector<std::string>& argv) {
   summary["contact_ticks"] = state.contact_ticks;
   summary["depenetrations"] = state.depenetrations;
   summary["max_penetration_m"] = max_pen;
+  summary["seen_free_space"] = seen_free_summary(model, view ? "" : no_view);
+  // How far the proxy (the tool centre) ever went behind the surface the camera measured along
+  // its own ray (m; negative: it stayed that far in front of it). Organised captures only.
+  if (view) summary["max_behind_measured_m"] = max_behind;
   summary["max_force_N"] = max_force;
   // RMS of the tick-to-tick change of the commanded force (N): 0 for a constant force.
   summary["force_jitter_N"] = ticks > 1 ? std::sqrt(jitter_sq / static_cast<double>(ticks - 1)) : 0.0;
@@ -138,6 +161,8 @@ int run_probe(const std::vector<std::string>& argv) {
   std::printf("probe          %ld ticks over %zu points (%s back-end, %s guidance)\n", ticks, cloud.size(),
               settings.index.backend.c_str(), std::string(config::name_of(settings.guidance.method)).c_str());
   std::printf("penetration    max %.3f mm of the %.1f mm tool sphere into the cloud\n", 1e3 * max_pen, 1e3 * r_tool);
+  std::printf("forbidden      %s\n", seen_free_summary(model, view ? "" : no_view).c_str());
+  if (view) std::printf("behind         the proxy went at most %.2f mm behind the measured surface along its ray\n", 1e3 * max_behind);
   std::printf("force          max %.3f N, jitter %.4f N rms per tick\n", max_force, ticks > 1 ? std::sqrt(jitter_sq / (ticks - 1)) : 0.0);
   std::printf("timing         index build %.2f ms, tick median %.2f us, p99 %.2f us\n", build_ms, sorted[sorted.size() / 2],
               sorted[std::min(sorted.size() - 1, sorted.size() * 99 / 100)]);
@@ -153,7 +178,11 @@ PCAVR_COMMAND("probe", "run the haptic constraint engine over a PCD cloud along 
               "in the cloud's own frame, and writes DIR/probe.csv (per tick: t, HIP, proxy, regional,\n"
               "attractive, repulsive and total device force, SI units) and DIR/summary.json (ticks, max\n"
               "penetration of the tool sphere into the cloud's points, max force, force jitter, index\n"
-              "build time, tick median and p99).\n\n"
+              "build time, tick median and p99, which forbidden regions applied). An organised PCD is a\n"
+              "camera's capture: its VIEWPOINT header is the camera's pose, and the space it did not see\n"
+              "to be free (behind the measured surface, along rays without a reading) is forbidden too\n"
+              "(regional.seen_free_space); summary.json then says how far the proxy ever went behind the\n"
+              "measured surface along its ray.\n\n"
               "  --path FILE        HIP path: rows 't, x, y, z' (s, m), linearly interpolated per tick\n"
               "  --out DIR          output folder (created; files are written atomically)\n"
               "  --config FILE      constraint parameters (default config/haptics.yaml;\n"

@@ -46,15 +46,20 @@ bool looks_like_pcd(const std::string& path) {
 
 }  // namespace
 
-PointCloud read_pcd(const std::string& path, std::size_t* dropped_nan) {
+PointCloud read_pcd(const std::string& path, std::size_t* dropped_nan, PcdGrid* grid) {
   if (!std::filesystem::exists(path)) throw InputError(path + ": PCD file not found");
   pcl::console::setVerbosityLevel(pcl::console::L_ERROR);
   pcl::PCLPointCloud2 blob;
   pcl::PCDReader reader;
-  if (!looks_like_pcd(path) || reader.read(path, blob) < 0) throw InputError(path + ": not a readable PCD file");
+  Eigen::Vector4f origin = Eigen::Vector4f::Zero();
+  Eigen::Quaternionf orientation = Eigen::Quaternionf::Identity();
+  int version = 0;
+  if (!looks_like_pcd(path) || reader.read(path, blob, origin, orientation, version) < 0)
+    throw InputError(path + ": not a readable PCD file");
   if (!has_field(blob, "x") || !has_field(blob, "y") || !has_field(blob, "z"))
     throw InputError(path + ": PCD has no x, y, z fields");
   if (dropped_nan) *dropped_nan = 0;
+  if (grid) *grid = PcdGrid{};
   if (static_cast<std::size_t>(blob.width) * blob.height == 0) return PointCloud{};  // PCL indexes [0] even when empty
   const bool rgb = has_field(blob, "rgb") || has_field(blob, "rgba");
   const bool label = has_field(blob, "label");
@@ -87,6 +92,22 @@ PointCloud read_pcd(const std::string& path, std::size_t* dropped_nan) {
     if (label) out.label.push_back(static_cast<std::int32_t>(p.label));
   }
   if (dropped_nan) *dropped_nan = nan;
+  if (grid && blob.height > 1) {
+    grid->width = static_cast<int>(blob.width);
+    grid->height = static_cast<int>(blob.height);
+    grid->p_m.resize(pts.size());
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+      const bool finite = std::isfinite(pts[i].x) && std::isfinite(pts[i].y) && std::isfinite(pts[i].z);
+      grid->p_m[i] = finite ? Eigen::Vector3f(pts[i].x, pts[i].y, pts[i].z) : Eigen::Vector3f::Constant(NAN);
+    }
+    if (label) {
+      grid->label.resize(pts.size());
+      for (std::size_t i = 0; i < pts.size(); ++i) grid->label[i] = static_cast<std::int32_t>(pts[i].label);
+    }
+    grid->T_cloud_sensor = Eigen::Isometry3d::Identity();
+    grid->T_cloud_sensor.linear() = orientation.normalized().toRotationMatrix().cast<double>();
+    grid->T_cloud_sensor.translation() = origin.head<3>().cast<double>();
+  }
   return out;
 }
 

@@ -308,7 +308,8 @@ int ConstraintModel::obstacle_count() const {
   return n;
 }
 
-void ConstraintModel::update_cloud(const cloud::PointCloud& c, const std::vector<cloud::Cluster>& clusters) {
+void ConstraintModel::update_cloud(const cloud::PointCloud& c, const std::vector<cloud::Cluster>& clusters,
+                                   const cloud::DepthView* view) {
   std::vector<std::int32_t> targets = target_labels_;
   const cloud::Cluster* target_cluster = nullptr;
   for (const auto& cl : clusters)
@@ -319,13 +320,13 @@ void ConstraintModel::update_cloud(const cloud::PointCloud& c, const std::vector
   slot_.resize(c.size());
   forbidden_mask_ = 0;
   obstacle_mask_ = 0;
+  std::map<std::int32_t, int> slot_of;
   if (!c.has_labels()) {
     std::fill(slot_.begin(), slot_.end(), 0);
     forbidden_mask_ = obstacle_mask_ = 1u;
   } else {
     // kLabelNone -> slot 0; other labels -> 1..31 in ascending order (the rest share 31).
     // Neighbouring points mostly share a label, so the map is consulted only when it changes.
-    std::map<std::int32_t, int> slot_of;
     for (std::size_t i = 0; i < c.size(); ++i)
       if (i == 0 || c.label[i] != c.label[i - 1]) slot_of.emplace(c.label[i], 0);
     int next = 1;
@@ -358,6 +359,12 @@ void ConstraintModel::update_cloud(const cloud::PointCloud& c, const std::vector
     }
   }
   stats_ = index_->build(c.p_m, slot_);
+  // A depth pixel's label is forbidden like its points; a label the cloud does not hold (its
+  // points were filtered out) like the table.
+  unseen_.build(settings_.regional.seen_free_space, view, c, [&](std::int32_t label) {
+    const auto it = slot_of.find(label);
+    return it == slot_of.end() || (forbidden_mask_ >> it->second & 1u) != 0;
+  });
 }
 
 void tick(const ConstraintModel& model, ConstraintState& st, const Vec3& hip_in, TickOutput& out) {
@@ -386,23 +393,37 @@ void tick(const ConstraintModel& model, ConstraintState& st, const Vec3& hip_in,
   // 1) Live clouds: a surface that moved into the resting tool pushes the proxy out along the
   //    implicit-surface normal (eq. 18 direction), by the exact amount that frees the sphere.
   //    The inside test rides on the first sweep's query (or a small one when the HIP rests).
+  const SeenFreeSpace& unseen = model.unseen();
+  const double inside_m = rc - 1e-7;  // closer than this to a point: the tool is inside the cloud
+  bool unseen_contact = false;
   const auto depenetrate = [&]() {
+    bool counted = false;
     for (int it = 0; it < 3; ++it) {
       const LocalSurface surf = surface_at(index, forbidden, p, rk);
       const Vec3 n = surf.valid ? surf.en : st.contact_normal;
       PushSink push(p, n, rc);
       index.radius_query(to_f(p), static_cast<float>(rc), forbidden, push);
-      if (push.inside == 0) break;
-      p += (push.push + kEps_m) * n;
-      n_contact = n;
+      // Unseen space pushes along its own exact normal, by what frees the sphere of it.
+      Vec3 x_unseen, n_unseen;
+      const double d_unseen = unseen.nearest(p, rc, &x_unseen, &n_unseen);
+      if (push.inside == 0 && !(d_unseen < inside_m)) break;
+      if (push.inside > 0) {
+        p += (push.push + kEps_m) * n;
+        n_contact = n;
+      } else {
+        p += (rc - d_unseen + kEps_m) * n_unseen;
+        n_contact = n_unseen;
+        unseen_contact = true;
+      }
       contact = true;
-      if (it == 0) ++st.depenetrations;
+      if (!counted) ++st.depenetrations;
+      counted = true;
     }
   };
-  const double inside_m = rc - 1e-7;  // closer than this to a point: the tool is inside the cloud
   bool inside_checked = false;
   if (!((hip - p).norm() > 1e-9)) {
-    if (nearest_distance(index, forbidden, p, rc) < inside_m) depenetrate();
+    if (nearest_distance(index, forbidden, p, rc) < inside_m || unseen.nearest(p, rc, nullptr, nullptr) < inside_m)
+      depenetrate();
     inside_checked = true;
   }
 
@@ -419,28 +440,34 @@ void tick(const ConstraintModel& model, ConstraintState& st, const Vec3& hip_in,
     if (!(L > 1e-9)) break;
     Vec3 q_hit;
     double start_clearance = rc;
-    const double t = sweep_sphere(index, forbidden, p, d, rc, &q_hit, inside_checked ? nullptr : &start_clearance);
+    const double t_points = sweep_sphere(index, forbidden, p, d, rc, &q_hit, inside_checked ? nullptr : &start_clearance);
+    const UnseenHit u_hit = unseen.sweep(p, d, rc);
     if (!inside_checked) {
       inside_checked = true;
-      if (start_clearance < inside_m) {
+      if (start_clearance < inside_m || u_hit.start_clearance_m < inside_m) {
         depenetrate();
         continue;  // sweep again from the freed position
       }
     }
+    const bool hit_unseen = u_hit.t < t_points;
+    const double t = hit_unseen ? u_hit.t : t_points;
     if (t > 1.0) {
       p = goal;
       break;
     }
+    if (hit_unseen) q_hit = u_hit.point_m;
+    unseen_contact |= hit_unseen;
     contact = true;
     const bool stalled = t * L < 1e-5;  // no progress: the last plane was not a true constraint
     p += (std::max(0.0, t * L - kEps_m) / L) * d;
     const Vec3 n_exact = (p - q_hit).normalized();
-    const LocalSurface surf = surface_at(index, forbidden, p, rk);
+    const LocalSurface surf = hit_unseen ? LocalSurface{} : surface_at(index, forbidden, p, rk);
     Plane pl;
     // The implicit normal is smooth on a face; at an edge or in a concave corner it blends
     // several faces and is not a constraint, so it is used only when it agrees with the contact.
     // After a stall the exact contact normal is used: it is the true constraint of that point.
-    if (!stalled && surf.valid && surf.en.dot(n_exact) > kSmoothNormalCos) {
+    // Unseen space has no implicit surface: its exact normal is its plane.
+    if (!stalled && !hit_unseen && surf.valid && surf.en.dot(n_exact) > kSmoothNormalCos) {
       pl = {surf.en, surf.en.dot(surf.ep_m) + rc + R.slide_lift_m};
     } else {
       pl = {n_exact, n_exact.dot(p) + R.slide_lift_m};
@@ -477,6 +504,7 @@ void tick(const ConstraintModel& model, ConstraintState& st, const Vec3& hip_in,
 
   out.proxy_m = p;
   out.in_contact = contact;
+  out.unseen_contact = unseen_contact;
   out.slide_iterations = iters;
   out.predictions = predictions;
   out.f_regional_N = contact ? regional_force(p, hip, v_hip, n_contact, R.stiffness_N_per_m, R.damping_N_s_per_m) : Vec3::Zero();

@@ -14,6 +14,7 @@
 #include "core/math.hpp"
 #include "haptics/device.hpp"
 #include "haptics/implicit_surface.hpp"
+#include "haptics/seen_free_space.hpp"
 #include "haptics/settings.hpp"
 
 namespace pcavr::haptics {
@@ -28,8 +29,10 @@ class ConstraintModel {
   explicit ConstraintModel(const HapticsSettings& settings, const std::string& where = "haptics settings");
 
   // Re-indexes for a new cloud (outside the tick; reuses buffers). Clusters marked is_target
-  // give the attractive pole (their centroid) unless set_target() fixed one.
-  void update_cloud(const cloud::PointCloud& cloud, const std::vector<cloud::Cluster>& clusters = {});
+  // give the attractive pole (their centroid) unless set_target() fixed one. `view` (the frame's
+  // depth, same labels as the cloud) adds the seen-free-space constraint when the settings ask.
+  void update_cloud(const cloud::PointCloud& cloud, const std::vector<cloud::Cluster>& clusters = {},
+                    const cloud::DepthView* view = nullptr);
   // Target labels for clouds whose clusters are not known (e.g. a labelled PCD).
   void set_target_labels(const std::vector<std::int32_t>& labels) { target_labels_ = labels; }
   void set_target(const Vec3& p_pole_m) {
@@ -40,6 +43,7 @@ class ConstraintModel {
 
   const HapticsSettings& settings() const { return settings_; }
   const cloud::SpatialIndex& index() const { return *index_; }
+  const SeenFreeSpace& unseen() const { return unseen_; }
   GuidanceMethod guidance() const { return settings_.guidance.method; }
   std::uint32_t forbidden_mask() const { return forbidden_mask_; }
   std::uint32_t obstacle_mask() const { return obstacle_mask_; }
@@ -51,6 +55,7 @@ class ConstraintModel {
  private:
   HapticsSettings settings_;
   std::unique_ptr<cloud::SpatialIndex> index_;
+  SeenFreeSpace unseen_;
   std::vector<std::uint8_t> slot_;          // scratch: slot per point
   std::vector<std::int32_t> target_labels_;
   std::uint32_t forbidden_mask_ = 1u, obstacle_mask_ = 1u;
@@ -79,6 +84,7 @@ struct TickOutput {
   Vec3 f_repulsive_N = Vec3::Zero();   // A_F U'_rep
   Vec3 f_device_N = Vec3::Zero();      // what the device is commanded: regional + smoothed guidance (the device limits it)
   bool in_contact = false;
+  bool unseen_contact = false;         // the contact (or a push-out) was with unseen space
   int slide_iterations = 0;
   int predictions = 0;                 // LAFF predicted points that found a surface
 };

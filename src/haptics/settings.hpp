@@ -9,6 +9,34 @@
 
 namespace pcavr::haptics {
 
+// Seen free space (haptics/seen_free_space.hpp): the camera proves space free only along each
+// pixel's ray up to the depth it measured. `depth_map`: everything behind the measured depth
+// and, by `holes_forbidden`, along rays without a reading is forbidden; `support`: a seen object
+// point occupies its column down to the table; `both`; `off`: the points alone.
+enum class SeenFreeMode { kOff, kDepthMap, kSupport, kBoth };
+inline constexpr config::EnumNames<SeenFreeMode, 4> kSeenFreeModeNames{{{SeenFreeMode::kOff, "off"},
+                                                                        {SeenFreeMode::kDepthMap, "depth_map"},
+                                                                        {SeenFreeMode::kSupport, "support"},
+                                                                        {SeenFreeMode::kBoth, "both"}}};
+constexpr const auto& enum_names(SeenFreeMode) { return kSeenFreeModeNames; }
+
+struct SeenFreeSpaceSettings {
+  SeenFreeMode mode = SeenFreeMode::kDepthMap;
+  bool holes_forbidden = true;             // a pixel without a reading: its whole ray is unseen
+  bool outside_frustum_forbidden = false;  // the tool stays inside the camera's view
+  double max_range_m = 0.0;                // beyond this range along any ray is unseen (0: no limit)
+  double support_cell_m = 0.002;           // column grid of the support assumption
+
+  template <class V>
+  void visit(V& v) {
+    v("mode", mode, "seen free space: off, depth_map, support or both");
+    v("holes_forbidden", holes_forbidden, "rays without a reading are unseen space");
+    v("outside_frustum_forbidden", outside_frustum_forbidden, "space outside the camera's view is unseen");
+    v("max_range_m", max_range_m, "space beyond this range along a ray is unseen (m; 0: no limit)", config::Range{0.0, 100.0});
+    v("support_cell_m", support_cell_m, "column grid cell of the support assumption (m)", config::Range{5e-4, 0.05});
+  }
+};
+
 struct RegionalSettings {
   double tool_radius_m = 0.010;       // the arm's spherical probe
   double detection_radius_m = 0.020;  // R_f, measured from the tool surface: the implicit surface
@@ -19,6 +47,7 @@ struct RegionalSettings {
   bool target_forbidden = true;       // target points are forbidden too (paper 000); false: paper 001
   int max_slide_iterations = 4;       // god-object sweep + slide steps per tick
   double slide_lift_m = 0.0002;       // slide goal lifted above the isosurface, clears point bumps
+  SeenFreeSpaceSettings seen_free_space;  // needs a depth frame (a camera's cloud); else the points alone
 
   template <class V>
   void visit(V& v) {
@@ -30,6 +59,7 @@ struct RegionalSettings {
     v("target_forbidden", target_forbidden, "target points are a forbidden region");
     v("max_slide_iterations", max_slide_iterations, "sweep/slide steps per tick", config::Range{1, 16});
     v("slide_lift_m", slide_lift_m, "slide goal lift above the isosurface (m)", config::Range{0.0, 0.005});
+    v("seen_free_space", seen_free_space, "keep the tool in space the camera saw to be free");
   }
 };
 

@@ -12,6 +12,74 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
+// Every pixel's reading as a range along its ray (kHole where there is none), before any filter:
+// a point the pass-through or the median removes was still seen, and so was the space before it.
+std::vector<float> reading_ranges(const cloud::OrganizedCloud& raw) {
+  std::vector<float> r(raw.p_cam_m.size(), cloud::DepthView::kHole);
+  for (std::size_t i = 0; i < r.size(); ++i)
+    if (raw.is_valid(i)) r[i] = raw.p_cam_m[i].norm();
+  return r;
+}
+
+// The camera drops the pixels along a depth edge, and the arm's outline is one: a hole there is
+// the arm's own, not unseen space beside it (else the tool would sit in a tube of holes that
+// hugs its outline). Holes within `px` pixels of an arm pixel impose nothing, like the arm.
+constexpr int kArmOutline_px = 4;
+void release_arm_outline(cloud::DepthView& v, int px) {
+  const int W = v.K.width, H = v.K.height;
+  std::vector<std::uint8_t> arm(v.range_m.size()), near(v.range_m.size());
+  for (std::size_t i = 0; i < arm.size(); ++i) arm[i] = v.range_m[i] == cloud::DepthView::kUnconstrained;
+  for (int y = 0; y < H; ++y)  // dilate along rows, then along columns (a square of 2 px + 1)
+    for (int x = 0; x < W; ++x) {
+      std::uint8_t a = 0;
+      for (int k = std::max(0, x - px); k <= std::min(W - 1, x + px) && !a; ++k) a = arm[static_cast<std::size_t>(y) * W + k];
+      near[static_cast<std::size_t>(y) * W + x] = a;
+    }
+  for (int x = 0; x < W; ++x)
+    for (int y = 0; y < H; ++y) {
+      const std::size_t i = static_cast<std::size_t>(y) * W + x;
+      if (v.range_m[i] != cloud::DepthView::kHole) continue;
+      bool a = false;
+      for (int k = std::max(0, y - px); k <= std::min(H - 1, y + px) && !a; ++k) a = near[static_cast<std::size_t>(k) * W + x];
+      if (a) v.range_m[i] = cloud::DepthView::kUnconstrained;
+    }
+}
+
+// The seen-free-space view of the frame: the filtered range where the point survived, the raw
+// reading elsewhere, and nothing at the arm's own pixels (the tool is always in its own shadow).
+cloud::DepthView make_view(const cloud::Intrinsics& K, const Iso3& T_base_cam, std::vector<float> raw_range,
+                           const cloud::OrganizedCloud& filtered, const cloud::PointCloud& cloud,
+                           const std::vector<std::size_t>& pix_kept, const std::vector<std::size_t>& pix_arm,
+                           const std::vector<cloud::Primitive>& arm) {
+  cloud::DepthView v;
+  v.K = K;
+  v.T_cloud_cam = T_base_cam;
+  v.range_m = std::move(raw_range);
+  v.label.assign(v.range_m.size(), cloud::kLabelNone);
+  std::vector<bool> in_cloud(v.range_m.size(), false);
+  for (std::size_t k = 0; k < pix_kept.size(); ++k) {
+    const std::size_t i = pix_kept[k];
+    v.range_m[i] = filtered.p_cam_m[i].norm();
+    v.label[i] = cloud.label[k];
+    in_cloud[i] = true;
+  }
+  for (std::size_t i : pix_arm) v.range_m[i] = cloud::DepthView::kUnconstrained;
+  release_arm_outline(v, kArmOutline_px);
+  // Readings the filters removed near the camera-facing arm (flying pixels at its outline).
+  for (std::size_t i = 0; i < v.range_m.size(); ++i) {
+    if (in_cloud[i] || !(v.range_m[i] > 0) || !std::isfinite(v.range_m[i])) continue;
+    const int u = static_cast<int>(i % static_cast<std::size_t>(K.width)), row = static_cast<int>(i / static_cast<std::size_t>(K.width));
+    const Eigen::Vector3d ray((u - K.cx_px) / K.fx_px, (row - K.cy_px) / K.fy_px, 1.0);
+    const Eigen::Vector3d p_base = T_base_cam * (static_cast<double>(v.range_m[i]) * ray.normalized());
+    for (const auto& prim : arm)
+      if (cloud::inside(prim, p_base)) {
+        v.range_m[i] = cloud::DepthView::kUnconstrained;
+        break;
+      }
+  }
+  return v;
+}
+
 }  // namespace
 
 cloud::HueSegmentationSettings SegmentationSettings::to_cloud(const std::string& where) const {
@@ -127,6 +195,7 @@ void FramePipeline::process(sim::World& world, Rng& rng, FrameResult& out) {
   cloud::depth_to_organized(out.depth, &out.clean.rgb, out.K, org, &warn);
   if (!warn.empty()) out.warning = warn;
   out.points_valid = org.valid;
+  std::vector<float> raw_range = reading_ranges(org);
   out.times.cloud = seconds_since(t0);
   t0 = clock::now();
   cloud::WorkspaceBox box{s_.workspace_min_base_m, s_.workspace_max_base_m};
@@ -174,15 +243,20 @@ void FramePipeline::process(sim::World& world, Rng& rng, FrameResult& out) {
   if (s_.self_filter == "ids") keep = keep_ids;
   out.robot_points_left = 0;
   std::vector<std::int32_t> body_kept;
-  std::vector<std::size_t> pix_kept;
+  std::vector<std::size_t> pix_kept, pix_arm;
   for (std::size_t k = 0; k < keep.size(); ++k) {
-    if (!keep[k]) continue;
+    if (!keep[k]) {
+      pix_arm.push_back(pix[k]);
+      continue;
+    }
     const std::int32_t b = true_body[k];
     if (b >= 0 && static_cast<std::size_t>(b) < is_arm.size() && is_arm[b]) ++out.robot_points_left;
     body_kept.push_back(b);
     pix_kept.push_back(pix[k]);
   }
   cloud::keep_points(out.cloud, keep);
+  out.view = make_view(out.K, out.T_base_cam_est, std::move(raw_range), filt, out.cloud, pix_kept, pix_arm,
+                       s_.self_filter == "none" ? std::vector<cloud::Primitive>{} : arm_primitives(m, d, is_arm, s_.self_filter_margin_m));
   out.times.self_filter = seconds_since(t0);
 
   // Clusters: centroids in the base frame (eq. 14) from the final cloud, names from the truth.

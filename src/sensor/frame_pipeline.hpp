@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "cloud/depth_view.hpp"
 #include "cloud/hue_segmentation.hpp"
 #include "cloud/marker_registration.hpp"
 #include "cloud/organized_cloud.hpp"
@@ -115,6 +116,7 @@ struct FrameResult {
   Iso3 T_base_cam_true = Iso3::Identity();  // MuJoCo's camera (optical frame)
   cloud::PoseError registration_error;
   cloud::PointCloud cloud;                 // filtered, registered, labelled, base frame
+  cloud::DepthView view;                   // what the frame proves free, registered like the cloud
   std::vector<cloud::Cluster> clusters;    // centroids in the base frame (eq. 14 for targets)
   std::vector<ObjectTruth> objects;
   std::size_t points_valid = 0, removed_pass_through = 0, removed_median = 0;

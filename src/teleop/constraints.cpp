@@ -17,6 +17,8 @@ haptics::TickOutput constraints_step(const ConstraintsModel& model, ConstraintsS
   return out;
 }
 
-void update_constraints(ConstraintsState& s, const SceneCloud& cloud) { s.engine.update_cloud(cloud.cloud, cloud.clusters); }
+void update_constraints(ConstraintsState& s, const SceneCloud& cloud) {
+  s.engine.update_cloud(cloud.cloud, cloud.clusters, cloud.view.empty() ? nullptr : &cloud.view);
+}
 
 }  // namespace pcavr::teleop

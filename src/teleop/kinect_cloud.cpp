@@ -67,6 +67,7 @@ KinectCloud::Frame KinectCloud::process(Worker& w, std::uint64_t frame_seed, con
   SceneCloud& out = f.cloud;
   out.cloud = std::move(frame.cloud);
   out.clusters = std::move(frame.clusters);
+  out.view = std::move(frame.view);
   int best = -1;
   double best_d = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < out.clusters.size(); ++i) {

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "cloud/depth_view.hpp"
 #include "cloud/point_cloud.hpp"
 #include "core/config.hpp"
 #include "sim/world.hpp"
@@ -28,6 +29,7 @@ struct SceneCloudSettings {
 struct SceneCloud {
   cloud::PointCloud cloud;               // base frame
   std::vector<cloud::Cluster> clusters;  // one per object body (obstacle or target)
+  cloud::DepthView view;                 // a camera's frame: what it proved free (empty for the scene source)
 };
 
 // Samples every environment body's geoms. Bodies named obstacle_* and target_* become clusters
