@@ -33,7 +33,7 @@ find_package(urdfdom REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(TINYXML REQUIRED IMPORTED_TARGET tinyxml)
-find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d aruco videoio)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d aruco videoio photo)
 find_package(PCL 1.13 REQUIRED COMPONENTS common io kdtree octree search filters)
 
 # Where the shipped models, scenes and configs live, compiled in so that the binary finds them
