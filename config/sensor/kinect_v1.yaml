@@ -19,6 +19,12 @@ kinect:
     edge_jump_m: 0.05
     edge_dropout_prob: 0.7
     grazing_deg: 78.0
+hole_fill:                # small dropouts filled before the cloud (docs/sensor.md, "Hole filling")
+  method: far_side        # far_side (farther side at a depth edge) | inpaint (cv::inpaint) | off
+  max_hole_px: 4          # wider holes (along both the row and the column) stay holes
+  edge_jump_m: 0.02       # sides further apart than this (slopes continued) are a depth edge
+  inpaint_algorithm: telea  # inpaint only: telea | ns
+  inpaint_radius_px: 3.0  # inpaint only
 workspace_min_base_m: [-0.6, -0.7, -0.4]   # the papers' workspace (pass-through box)
 workspace_max_base_m: [0.4, 0.4, 0.2]
 median_bin_m: 0.01        # 5x5x5 median: 5x5 px by 5 depth bins of 1 cm

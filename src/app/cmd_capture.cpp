@@ -149,6 +149,12 @@ int run_capture(const std::vector<std::string>& argv) {
     jn["grazing_dropouts"] = r.noise.grazing_dropouts;
     jn["valid_out"] = r.noise.valid_out;
     jf["noise"] = jn;
+    Json jh = Json::object();  // the fill of the noisy depth's small holes (depth/ keeps them)
+    jh["holes"] = r.holes.holes;
+    jh["hole_px"] = r.holes.hole_px;
+    jh["filled_px"] = r.holes.filled_px;
+    jh["unfilled_px"] = r.holes.unfilled_px;
+    jf["hole_fill"] = jh;
     jf["points_valid"] = r.points_valid;
     jf["removed_pass_through"] = r.removed_pass_through;
     jf["removed_median"] = r.removed_median;

@@ -38,15 +38,24 @@ struct Line {
   float at(int i) const { return z[index(i)]; }
 };
 
-// dz/di (m/px) of the surface continuing outward from side pixel `side` (step -1 or +1 away
-// from the hole), from the farthest reading within kSlopePx; 0 when there is none.
+// d(1/z)/di (1/(m px)) of the surface continuing outward from side pixel `side` (step -1 or +1
+// away from the hole), from the farthest reading within kSlopePx; 0 when there is none. Inverse
+// depth, because on a plane it is affine in the pixel coordinates: continuing it has no
+// curvature error, however slanted the plane.
 float side_slope(const Line& line, int side, int step) {
   for (int j = kSlopePx; j >= 1; --j) {
     const int i = side + step * j;
     if (i < 0 || i >= line.n || !has_reading(line.at(i))) continue;
-    return (line.at(side) - line.at(i)) / static_cast<float>(-step * j);
+    return (1.0f / line.at(side) - 1.0f / line.at(i)) / static_cast<float>(-step * j);
   }
   return 0.0f;
+}
+
+// The depth reached by continuing inverse depth w0 with slope dw over `span` pixels (0 when the
+// continuation passes beyond infinity: no surface there).
+float continued_depth(float w0, float dw, float span) {
+  const float w = w0 + dw * span;
+  return w > 0 ? 1.0f / w : 0.0f;
 }
 
 // Whether readings a < b on both sides of a hole lie on one surface: each side's slope,
@@ -54,8 +63,9 @@ float side_slope(const Line& line, int side, int step) {
 // so one side's slope spoilt by a mixed pixel at the edge cannot make an edge look continuous.
 bool is_depth_edge(const Line& line, int a, int b, float edge_jump_m) {
   const float za = line.at(a), zb = line.at(b), span = static_cast<float>(b - a);
-  const float from_a = za + side_slope(line, a, -1) * span, from_b = zb - side_slope(line, b, +1) * span;
-  return std::abs(zb - from_a) > edge_jump_m || std::abs(za - from_b) > edge_jump_m;
+  const float from_a = continued_depth(1.0f / za, side_slope(line, a, -1), span);
+  const float from_b = continued_depth(1.0f / zb, side_slope(line, b, +1), -span);
+  return !(std::abs(zb - from_a) <= edge_jump_m && std::abs(za - from_b) <= edge_jump_m);
 }
 
 // The hole pixels strictly between readings a and b: across a depth edge, the farther side's

@@ -29,10 +29,10 @@ struct HoleFillSettings {
   HoleFillMethod method = HoleFillMethod::kFarSide;
   // A hole pixel is filled only along a row or column on which the hole is at most this wide
   // (and has a reading on both sides); wider holes, and holes open to the image border, stay.
-  int max_hole_px = 8;
+  int max_hole_px = 4;
   // Two sides of a hole whose depths differ by more than this (after continuing the sides'
   // slopes across the hole) are a depth edge: the hole takes the farther side's depth.
-  double edge_jump_m = 0.05;
+  double edge_jump_m = 0.02;
   InpaintAlgorithm inpaint_algorithm = InpaintAlgorithm::kTelea;
   double inpaint_radius_px = 3.0;
 

@@ -1,6 +1,7 @@
 #include "sensor/frame_pipeline.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "core/error.hpp"
 #include "core/yaml.hpp"
@@ -92,6 +93,18 @@ void FramePipeline::process(sim::World& world, Rng& rng, FrameResult& out) {
       if (source[i] >= 0) out.body_id.id[i] = body_clean.id[static_cast<std::size_t>(source[i])];
   out.times.noise = seconds_since(t0);
 
+  // Hole filling. A filled pixel's true body is the one its ray meets in the clean render when
+  // the fill lies on that body's surface (within the edge scale); a fill from the far side of
+  // an edge is a point of the surface behind, whose body is unknown (-1).
+  t0 = clock::now();
+  out.filled_depth = out.depth;
+  out.holes = cloud::fill_holes(out.filled_depth, s_.hole_fill, &out.hole_filled);
+  if (need_ids)
+    for (std::size_t i = 0; i < N; ++i)
+      if (out.hole_filled[i] && std::abs(out.filled_depth.z_m[i] - out.clean.depth.z_m[i]) <= s_.hole_fill.edge_jump_m)
+        out.body_id.id[i] = body_clean.id[i];
+  out.times.hole_fill = seconds_since(t0);
+
   // Registration, paper 000 eq. (1).
   t0 = clock::now();
   out.T_base_cam_true = camera_pose_base(m, d, renderer_.camera_id());
@@ -124,7 +137,7 @@ void FramePipeline::process(sim::World& world, Rng& rng, FrameResult& out) {
   t0 = clock::now();
   cloud::OrganizedCloud org, filt;
   std::string warn;
-  cloud::depth_to_organized(out.depth, &out.clean.rgb, out.K, org, &warn);
+  cloud::depth_to_organized(out.filled_depth, &out.clean.rgb, out.K, org, &warn);
   if (!warn.empty()) out.warning = warn;
   out.points_valid = org.valid;
   out.times.cloud = seconds_since(t0);

@@ -1,7 +1,7 @@
 #pragma once
 // One synthetic Kinect frame through the papers' cloud pipeline, with ground truth beside it:
-// render (RGB, clean depth, true segmentation) -> Kinect noise -> marker registration (eq. (1))
-// -> organised cloud -> pass-through -> 5x5x5 median -> hue segmentation -> base-frame cloud ->
+// render (RGB, clean depth, true segmentation) -> Kinect noise -> hole filling -> marker
+// registration (eq. (1)) -> organised cloud -> pass-through -> 5x5x5 median -> hue segmentation -> base-frame cloud ->
 // self-filter -> checks against MuJoCo (registration error, per-object IoU, self-filter residual).
 #include <chrono>
 #include <map>
@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "cloud/hole_fill.hpp"
 #include "cloud/hue_segmentation.hpp"
 #include "cloud/marker_registration.hpp"
 #include "cloud/organized_cloud.hpp"
@@ -49,6 +50,7 @@ struct SegmentationSettings {
 
 struct PipelineSettings {
   KinectSettings kinect;
+  cloud::HoleFillSettings hole_fill;  // small holes of the noisy depth, filled before the cloud
   Vec3 workspace_min_base_m{-0.6, -0.7, -0.4};  // paper workspace (pass-through box)
   Vec3 workspace_max_base_m{0.4, 0.4, 0.2};
   double median_bin_m = 0.01;        // depth bin of the 5x5x5 median (window +-2.5 bins)
@@ -70,6 +72,7 @@ struct PipelineSettings {
   template <class V>
   void visit(V& v) {
     v("kinect", kinect, "camera and noise model");
+    v("hole_fill", hole_fill, "filling of small depth holes before the cloud is built");
     v("ground_truth", ground_truth, "check every frame against MuJoCo and re-register the camera");
     v("workspace_min_base_m", workspace_min_base_m, "pass-through box minimum, base frame (m)");
     v("workspace_max_base_m", workspace_max_base_m, "pass-through box maximum, base frame (m)");
@@ -99,14 +102,17 @@ struct ObjectTruth {
 };
 
 struct StageTimes {  // wall seconds
-  double render = 0, segmentation_render = 0, noise = 0, registration = 0, cloud = 0, filters = 0,
+  double render = 0, segmentation_render = 0, noise = 0, hole_fill = 0, registration = 0, cloud = 0, filters = 0,
          segmentation = 0, transform = 0, self_filter = 0;
 };
 
 struct FrameResult {
   RenderedFrame clean;               // RGB and clean depth
-  cloud::DepthImage depth;           // noisy depth (clean with noise off)
-  cloud::LabelImage body_id;         // true body per pixel of `depth` (-1 none)
+  cloud::DepthImage depth;           // noisy depth (clean with noise off), as the sensor gives it
+  cloud::DepthImage filled_depth;    // `depth` with its small holes filled: the cloud is built from it
+  std::vector<std::uint8_t> hole_filled;  // per pixel, 1 where filled_depth was filled
+  cloud::HoleFillCounts holes;       // holes of `depth`, and how many of their pixels were filled
+  cloud::LabelImage body_id;         // true body per pixel of `filled_depth` (-1 none)
   cloud::LabelImage labels;          // segmentation label per pixel of the filtered cloud
   cloud::Intrinsics K;
   NoiseCounts noise;
