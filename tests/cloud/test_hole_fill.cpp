@@ -66,6 +66,7 @@ DepthImage slanted_plane(double tilt_deg) {
 HoleFillSettings with(HoleFillMethod m) {
   HoleFillSettings s;
   s.method = m;
+  s.max_hole_px = 8;  // the analytic holes are up to 8 px wide
   return s;
 }
 
@@ -158,7 +159,6 @@ TEST(HoleFill, HolesWiderThanMaxHolePxStay) {
   punch(d, 2, 12, 2, 12);   // 10 x 10 on the far plane
   punch(d, 25, 34, 20, 29);  // 9 x 9 on the box
   HoleFillSettings s = with(HoleFillMethod::kFarSide);
-  s.max_hole_px = 8;
   for (auto m : {HoleFillMethod::kFarSide, HoleFillMethod::kInpaint}) {
     s.method = m;
     DepthImage f = d;
