@@ -49,7 +49,7 @@ void release_arm_outline(cloud::DepthView& v, int px) {
 // The seen-free-space view of the frame: the filtered range where the point survived, the raw
 // reading elsewhere, and nothing at the arm's own pixels (the tool is always in its own shadow).
 cloud::DepthView make_view(const cloud::Intrinsics& K, const Iso3& T_base_cam, std::vector<float> raw_range,
-                           const cloud::OrganizedCloud& filtered, const cloud::PointCloud& cloud,
+                           const cloud::OrganizedCloud& passed, const cloud::OrganizedCloud& filtered, const cloud::PointCloud& cloud,
                            const std::vector<std::size_t>& pix_kept, const std::vector<std::size_t>& pix_arm,
                            const std::vector<cloud::Primitive>& arm) {
   cloud::DepthView v;
@@ -66,9 +66,10 @@ cloud::DepthView make_view(const cloud::Intrinsics& K, const Iso3& T_base_cam, s
   }
   for (std::size_t i : pix_arm) v.range_m[i] = cloud::DepthView::kUnconstrained;
   release_arm_outline(v, kArmOutline_px);
-  // Readings the filters removed near the camera-facing arm (flying pixels at its outline).
+  // Readings the median removed near the arm (flying pixels at its outline); the pass-through
+  // removed only readings outside the workspace, where the arm never is.
   for (std::size_t i = 0; i < v.range_m.size(); ++i) {
-    if (in_cloud[i] || !(v.range_m[i] > 0) || !std::isfinite(v.range_m[i])) continue;
+    if (in_cloud[i] || !passed.is_valid(i) || !std::isfinite(v.range_m[i])) continue;
     const int u = static_cast<int>(i % static_cast<std::size_t>(K.width)), row = static_cast<int>(i / static_cast<std::size_t>(K.width));
     const Eigen::Vector3d ray((u - K.cx_px) / K.fx_px, (row - K.cy_px) / K.fy_px, 1.0);
     const Eigen::Vector3d p_base = T_base_cam * (static_cast<double>(v.range_m[i]) * ray.normalized());
@@ -268,7 +269,8 @@ void FramePipeline::process(sim::World& world, Rng& rng, FrameResult& out) {
     pix_kept.push_back(pix[k]);
   }
   cloud::keep_points(out.cloud, keep);
-  out.view = make_view(out.K, out.T_base_cam_est, std::move(raw_range), filt, out.cloud, pix_kept, pix_arm,
+  out.cloud_pixel.assign(pix_kept.begin(), pix_kept.end());
+  out.view = make_view(out.K, out.T_base_cam_est, std::move(raw_range), org, filt, out.cloud, pix_kept, pix_arm,
                        s_.self_filter == "none" ? std::vector<cloud::Primitive>{} : arm_primitives(m, d, is_arm, s_.self_filter_margin_m));
   out.times.self_filter = seconds_since(t0);
 

@@ -123,6 +123,7 @@ struct FrameResult {
   cloud::PoseError registration_error;
   cloud::PointCloud cloud;                 // filtered, registered, labelled, base frame
   cloud::DepthView view;                   // what the frame proves free, registered like the cloud
+  std::vector<std::uint32_t> cloud_pixel;  // the pixel of each point of `cloud`
   std::vector<cloud::Cluster> clusters;    // centroids in the base frame (eq. 14 for targets)
   std::vector<ObjectTruth> objects;
   std::size_t points_valid = 0, removed_pass_through = 0, removed_median = 0;

@@ -43,6 +43,7 @@ void KinectCloud::begin(const sim::World& world, const Vec3& goal) {
 std::string KinectCloud::collect(SceneCloud& out) {
   Frame f = in_flight_.front().get();  // rethrows what the frame threw
   in_flight_.pop_front();
+  memory_.apply(f.cloud, f.pixel);
   out = std::move(f.cloud);
   return f.warning;
 }
@@ -68,6 +69,7 @@ KinectCloud::Frame KinectCloud::process(Worker& w, std::uint64_t frame_seed, con
   out.cloud = std::move(frame.cloud);
   out.clusters = std::move(frame.clusters);
   out.view = std::move(frame.view);
+  f.pixel = std::move(frame.cloud_pixel);
   int best = -1;
   double best_d = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < out.clusters.size(); ++i) {

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "core/rng.hpp"
+#include "teleop/occlusion_memory.hpp"
 #include "teleop/scene_cloud.hpp"
 
 namespace pcavr::sensor {
@@ -45,6 +46,7 @@ class KinectCloud {
  private:
   struct Frame {
     SceneCloud cloud;
+    std::vector<std::uint32_t> pixel;  // of each cloud point
     std::string warning;
   };
   struct Worker {
@@ -59,6 +61,7 @@ class KinectCloud {
   std::size_t next_ = 0;                 // worker of the next begin()
   std::deque<std::future<Frame>> in_flight_;
   bool registered_ = false;
+  OcclusionMemory memory_;  // what the arm hides, from earlier frames (applied in delivery order)
 };
 
 }  // namespace pcavr::teleop

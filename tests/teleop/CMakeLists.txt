@@ -2,12 +2,19 @@ pcavr_add_module_tests(teleop)
 target_compile_definitions(teleop_cli PRIVATE PCAVR_EXE="$<TARGET_FILE:pcavr>")
 add_dependencies(teleop_cli pcavr)
 
-# Every shipped scenario is a regression test: `pcavr check` holds it to its expect: block.
+# Every shipped scenario is a regression test: `pcavr check` holds it to its expect: block, on
+# the scene cloud, on the synthetic Kinect's static capture and on its live 30 Hz frames (seed 1;
+# scripts/kinect_sweep runs seeds 1-10). Live-camera runs are labelled live_camera.
 file(GLOB pcavr_scenarios CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/config/scenarios/*.yaml)
 foreach(f IN LISTS pcavr_scenarios)
   get_filename_component(name ${f} NAME_WE)
   add_test(NAME scenario.${name} COMMAND pcavr check ${f} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-  set_tests_properties(scenario.${name} PROPERTIES TIMEOUT 600)
+  add_test(NAME scenario.${name}.kinect COMMAND pcavr check ${f} --set cloud.source=kinect WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  add_test(NAME scenario.${name}.kinect_live
+           COMMAND pcavr check ${f} --set cloud.source=kinect --set cloud.static_cloud=false --set cloud.rate_hz=30
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(scenario.${name} scenario.${name}.kinect scenario.${name}.kinect_live PROPERTIES TIMEOUT 900)
+  set_tests_properties(scenario.${name}.kinect_live PROPERTIES LABELS live_camera)
 endforeach()
 target_compile_definitions(teleop_study_cli PRIVATE PCAVR_EXE="$<TARGET_FILE:pcavr>")
 target_include_directories(teleop_study_cli PRIVATE ${PROJECT_SOURCE_DIR}/tests)

@@ -1,0 +1,29 @@
+#pragma once
+// What the arm hides, the camera saw before. A live frame has no reading behind the arm (its
+// pixels are self-filtered and impose nothing), so an obstacle the arm passes in front of would
+// vanish from the cloud just when the tool is near it. The camera and the world are static
+// except for the arm: a pixel the arm covers now keeps what the camera last saw there (its
+// point, labelled kLabelNone: forbidden, no guidance cluster, since cluster labels change from
+// frame to frame; and its range for the seen free space). Applied in delivery order, so the
+// result does not depend on the camera workers' timing.
+#include <cstdint>
+#include <vector>
+
+#include "teleop/scene_cloud.hpp"
+
+namespace pcavr::teleop {
+
+class OcclusionMemory {
+ public:
+  // `pixel[k]`: the pixel of cloud point k. Fills the arm's pixels of `frame` from memory, then
+  // remembers the frame's own readings.
+  void apply(SceneCloud& frame, const std::vector<std::uint32_t>& pixel);
+  std::size_t restored_points() const { return restored_; }  // points added to the last frame
+
+ private:
+  std::vector<Eigen::Vector3f> p_m_;  // per pixel: the last point seen there (NaN: none)
+  std::vector<float> range_m_;        // per pixel: the last range seen there (+inf: never seen)
+  std::size_t restored_ = 0;
+};
+
+}  // namespace pcavr::teleop

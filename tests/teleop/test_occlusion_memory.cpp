@@ -1,0 +1,56 @@
+// The occlusion memory: a pixel the arm covers keeps what the camera last saw there.
+#include <gtest/gtest.h>
+
+#include "teleop/occlusion_memory.hpp"
+
+namespace pcavr::teleop {
+namespace {
+
+// A 4-pixel frame; pixels listed in `arm` are the arm's (no reading, no point).
+SceneCloud frame(const std::vector<int>& arm, float z) {
+  SceneCloud f;
+  f.view.K = {4, 1, 1, 1, 1.5, 0};
+  f.view.range_m.assign(4, z);
+  f.view.label.assign(4, 3);
+  f.cloud.label.clear();
+  for (int i = 0; i < 4; ++i) {
+    if (std::find(arm.begin(), arm.end(), i) != arm.end()) {
+      f.view.range_m[static_cast<std::size_t>(i)] = cloud::DepthView::kUnconstrained;
+      f.view.label[static_cast<std::size_t>(i)] = cloud::kLabelNone;
+      continue;
+    }
+    f.cloud.p_m.emplace_back(static_cast<float>(i), 0.f, z);
+    f.cloud.label.push_back(3);
+  }
+  return f;
+}
+
+std::vector<std::uint32_t> pixels_of(const SceneCloud& f) {
+  std::vector<std::uint32_t> px;
+  for (const auto& p : f.cloud.p_m) px.push_back(static_cast<std::uint32_t>(p.x()));
+  return px;
+}
+
+TEST(OcclusionMemory, APixelTheArmCoversKeepsTheLastPointAndRangeSeenThere) {
+  OcclusionMemory memory;
+  SceneCloud first = frame({0}, 1.0f);  // the arm covers pixel 0 from the start: nothing known there
+  memory.apply(first, pixels_of(first));
+  EXPECT_EQ(first.cloud.size(), 3u);
+  EXPECT_EQ(memory.restored_points(), 0u);
+  SceneCloud second = frame({0, 2}, 0.9f);  // the arm moved over pixel 2
+  memory.apply(second, pixels_of(second));
+  ASSERT_EQ(second.cloud.size(), 3u);  // pixels 1 and 3 seen, pixel 2 restored
+  EXPECT_EQ(memory.restored_points(), 1u);
+  EXPECT_EQ(second.cloud.p_m.back(), Eigen::Vector3f(2, 0, 1.0f));
+  EXPECT_EQ(second.cloud.label.back(), cloud::kLabelNone);  // forbidden, no guidance cluster
+  EXPECT_EQ(second.view.range_m[2], 1.0f);
+  EXPECT_EQ(second.view.range_m[0], cloud::DepthView::kUnconstrained);  // never seen without the arm
+  SceneCloud third = frame({}, 0.8f);  // the arm left: the new readings replace the memory
+  memory.apply(third, pixels_of(third));
+  EXPECT_EQ(third.cloud.size(), 4u);
+  EXPECT_EQ(memory.restored_points(), 0u);
+  EXPECT_EQ(third.view.range_m[2], 0.8f);
+}
+
+}  // namespace
+}  // namespace pcavr::teleop
