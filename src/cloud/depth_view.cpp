@@ -57,7 +57,9 @@ std::optional<DepthView> view_from_organized(int width, int height, const std::v
   view.T_cloud_cam = T_cloud_sensor;
   view.range_m.assign(p_m.size(), DepthView::kHole);
   view.label.assign(p_m.size(), kLabelNone);
+  view.in_cloud.assign(p_m.size(), 0);
   for (std::size_t i = 0; i < p_m.size(); ++i) {
+    view.in_cloud[i] = p_m[i].allFinite();
     if (p_m[i].allFinite()) view.range_m[i] = static_cast<float>((T_sensor_cloud * p_m[i].cast<double>()).norm());
     if (i < labels.size()) view.label[i] = labels[i];
   }

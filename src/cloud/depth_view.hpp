@@ -25,6 +25,9 @@ struct DepthView {
   Eigen::Isometry3d T_cloud_cam = Eigen::Isometry3d::Identity();  // camera (optical frame) in the cloud's frame
   std::vector<float> range_m;        // per pixel, row-major: measured range, kHole or kUnconstrained
   std::vector<std::int32_t> label;   // per pixel: the label of its point (kLabelNone where it has none)
+  // Per pixel: 1 when its measured point is a point of the cloud beside this view (the point
+  // constraint already keeps the tool off it); empty: none is.
+  std::vector<std::uint8_t> in_cloud;
 
   bool empty() const { return range_m.empty(); }
   std::size_t pixel(int u, int v) const { return static_cast<std::size_t>(v) * static_cast<std::size_t>(K.width) + static_cast<std::size_t>(u); }

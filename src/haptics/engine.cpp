@@ -441,7 +441,11 @@ void tick(const ConstraintModel& model, ConstraintState& st, const Vec3& hip_in,
     Vec3 q_hit;
     double start_clearance = rc;
     const double t_points = sweep_sphere(index, forbidden, p, d, rc, &q_hit, inside_checked ? nullptr : &start_clearance);
-    const UnseenHit u_hit = unseen.sweep(p, d, rc);
+    // Unseen space only matters before the points' first contact: sweep it that far (the
+    // surfaces the camera faces then project in front of the short sweep and are skipped).
+    const double t_reach = std::min(1.0, t_points);
+    UnseenHit u_hit = unseen.sweep(p, t_reach * d, rc, !inside_checked);
+    u_hit.t = u_hit.t <= 1.0 ? u_hit.t * t_reach : 2.0;
     if (!inside_checked) {
       inside_checked = true;
       if (start_clearance < inside_m || u_hit.start_clearance_m < inside_m) {

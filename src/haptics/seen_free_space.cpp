@@ -30,7 +30,7 @@ double ball_impact(const Vec3& m, const Vec3& d, double r) {
 
 double half_line_impact(const HalfLine& h, const Vec3& p0, const Vec3& d, double r) {
   const Vec3 m = p0 - h.start_m;
-  double t = ball_impact(m, d, r);  // the start's cap (also every entry through the disc at the start)
+  double t = h.cap ? ball_impact(m, d, r) : 2.0;  // the start's cap (also every entry through the disc at the start)
   // The cylinder side, axial coordinate >= 0.
   const double mu = m.dot(h.dir), du = d.dot(h.dir);
   const Vec3 mp = m - mu * h.dir, dp = d - du * h.dir;
@@ -62,11 +62,22 @@ void SeenFreeSpace::build(const SeenFreeSpaceSettings& s, const cloud::DepthView
   depth_active_ = want_depth && view && !view->empty();
   frustum_ = depth_active_ && s.outside_frustum_forbidden;
   if (depth_active_) {
+    const bool same_camera = K_.width == view->K.width && K_.height == view->K.height && K_.fx_px == view->K.fx_px &&
+                             K_.fy_px == view->K.fy_px && K_.cx_px == view->K.cx_px && K_.cy_px == view->K.cy_px;
     K_ = view->K;
+    if (!same_camera || ray_.empty()) {
+      // Unit ray of every pixel centre, camera frame (once per camera, not per frame).
+      ray_.resize(static_cast<std::size_t>(K_.width) * K_.height);
+      for (int v = 0; v < K_.height; ++v)
+        for (int u = 0; u < K_.width; ++u)
+          ray_[static_cast<std::size_t>(v) * K_.width + u] =
+              Vec3((u - K_.cx_px) / K_.fx_px, (v - K_.cy_px) / K_.fy_px, 1.0).normalized().cast<float>();
+    }
     T_cloud_cam_ = view->T_cloud_cam;
     T_cam_cloud_ = view->T_cloud_cam.inverse();
     const std::size_t N = view->range_m.size();
     range_m_.resize(N);
+    covered_.resize(N);
     const float cap = s.max_range_m > 0 ? static_cast<float>(s.max_range_m) : kInf;
     for (std::size_t i = 0; i < N; ++i) {
       // A pixel of a label that is no forbidden region (the target) imposes nothing; a hole, when
@@ -75,6 +86,8 @@ void SeenFreeSpace::build(const SeenFreeSpaceSettings& s, const cloud::DepthView
       const bool constrains = forbidden_label(i < view->label.size() ? view->label[i] : cloud::kLabelNone);
       const bool open = !(r >= 0) || r == kInf || (r == cloud::DepthView::kHole && !s.holes_forbidden);
       range_m_[i] = !constrains ? kInf : open ? cap : std::min(r, cap);
+      // Its start is a point of the cloud: the point constraint keeps the tool off it already.
+      covered_[i] = i < view->in_cloud.size() && view->in_cloud[i] && range_m_[i] == r;
     }
     tiles_x_ = (K_.width + kTile - 1) / kTile;
     tiles_y_ = (K_.height + kTile - 1) / kTile;
@@ -152,15 +165,16 @@ void SeenFreeSpace::for_each_pixel_line(const Vec3& c0, const Vec3& c1, double R
       const int ya = std::max(v0, ty * kTile), yb = std::min(v1, ty * kTile + kTile - 1);
       const int xa = std::max(u0, tx * kTile), xb = std::min(u1, tx * kTile + kTile - 1);
       for (int v = ya; v <= yb; ++v) {
-        const float* row = &range_m_[static_cast<std::size_t>(v) * K_.width];
-        const double y = (v - K_.cy_px) / K_.fy_px;
+        const std::size_t row = static_cast<std::size_t>(v) * K_.width;
         for (int u = xa; u <= xb; ++u) {
-          const double s0 = row[u];
+          const double s0 = range_m_[row + u];
           if (s0 > reach) continue;
-          const double x = (u - K_.cx_px) / K_.fx_px;
-          const Vec3 dir = Vec3(x, y, 1.0) / std::sqrt(x * x + y * y + 1.0);
-          if (s0 - std::max(dir.dot(c0), dir.dot(c1)) >= R) continue;
-          f(HalfLine{s0 * dir, dir});
+          const Vec3 dir = ray_[row + u].cast<double>();
+          // The segment's nearest half-line point is the start when the whole segment projects
+          // in front of it: then a covered start (a cloud point) adds nothing to the points.
+          const double ahead = s0 - std::max(dir.dot(c0), dir.dot(c1));
+          if (ahead >= R || (ahead > 0 && covered_[row + u])) continue;
+          f(HalfLine{s0 * dir, dir, !covered_[row + u]});
         }
       }
     }
@@ -178,7 +192,7 @@ void SeenFreeSpace::for_each_column(const Vec3& c0, const Vec3& c1, double R, F&
     for (int ix = ix0; ix <= ix1; ++ix) {
       const Eigen::Vector3f& top = top_m_[static_cast<std::size_t>(iy) * nx_ + ix];
       if (top.z() < lo.z()) continue;  // the column lies wholly below the capsule
-      f(HalfLine{top.cast<double>(), -Vec3::UnitZ()});
+      f(HalfLine{top.cast<double>(), -Vec3::UnitZ(), false});  // its top is a cloud point
     }
 }
 
@@ -187,13 +201,13 @@ template <class F>
 void SeenFreeSpace::for_each_element(const Vec3& c0, const Vec3& c1, double R, F&& on_line) const {
   if (depth_active_) {
     for_each_pixel_line(T_cam_cloud_ * c0, T_cam_cloud_ * c1, R, [&](const HalfLine& h) {
-      on_line(HalfLine{T_cloud_cam_ * h.start_m, T_cloud_cam_.linear() * h.dir});
+      on_line(HalfLine{T_cloud_cam_ * h.start_m, T_cloud_cam_.linear() * h.dir, h.cap});
     });
   }
   if (support_active_) for_each_column(c0, c1, R, on_line);
 }
 
-UnseenHit SeenFreeSpace::sweep(const Vec3& p0, const Vec3& d, double r) const {
+UnseenHit SeenFreeSpace::sweep(const Vec3& p0, const Vec3& d, double r, bool want_clearance) const {
   UnseenHit hit;
   hit.start_clearance_m = r + 1;
   if (!active()) return hit;
@@ -206,7 +220,7 @@ UnseenHit SeenFreeSpace::sweep(const Vec3& p0, const Vec3& d, double r) const {
   for (int k = 0; k < chunks && hit.t > static_cast<double>(k) / chunks; ++k) {
     const double t0 = static_cast<double>(k) / chunks, t1 = static_cast<double>(k + 1) / chunks;
     for_each_element(p0 + t0 * d, p0 + t1 * d, r + 1e-6, [&](const HalfLine& h) {
-      hit.start_clearance_m = std::min(hit.start_clearance_m, (p0 - closest_on_half_line(h, p0)).norm());
+      if (want_clearance) hit.start_clearance_m = std::min(hit.start_clearance_m, (p0 - closest_on_half_line(h, p0)).norm());
       const double t = L > 0 ? half_line_impact(h, p0, d, r) : 2.0;
       if (t < hit.t) {
         hit.t = t;

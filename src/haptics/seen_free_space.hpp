@@ -24,12 +24,14 @@
 namespace pcavr::haptics {
 
 struct HalfLine {
-  Vec3 start_m;  // where unseen space begins
-  Vec3 dir;      // unit, away from the seen side
+  Vec3 start_m;      // where unseen space begins
+  Vec3 dir;          // unit, away from the seen side
+  bool cap = true;   // false: the start is a cloud point, whose ball the point constraint holds
 };
 
 // First t in [0, 1] at which a sphere of radius r_m moving p0 -> p0 + d comes within r_m of the
-// half-line (a start inside and moving closer gives 0); 2 when it never does.
+// half-line (a start inside and moving closer gives 0); 2 when it never does. Without its cap,
+// only the side of the half-line's cylinder counts.
 double half_line_impact(const HalfLine& h, const Vec3& p0_m, const Vec3& d_m, double r_m);
 Vec3 closest_on_half_line(const HalfLine& h, const Vec3& q_m);
 
@@ -51,9 +53,10 @@ class SeenFreeSpace {
   bool uses_depth_map() const { return depth_active_; }
   bool uses_support() const { return support_active_; }
 
-  // Sphere sweep against unseen space, like sweep_sphere() for points; start_clearance_m is the
-  // distance from p0 to the nearest unseen element the sweep looked at (r_m + 1 when none).
-  UnseenHit sweep(const Vec3& p0_m, const Vec3& d_m, double r_m) const;
+  // Sphere sweep against unseen space, like sweep_sphere() for points; with want_clearance,
+  // start_clearance_m is the distance from p0 to the nearest unseen element the sweep looked at
+  // (r_m + 1 when none; negative outside a forbidden frustum).
+  UnseenHit sweep(const Vec3& p0_m, const Vec3& d_m, double r_m, bool want_clearance = true) const;
   // Distance from q to unseen space within max_m (max_m + 1 when none) and the closest unseen
   // point; negative outside the frustum when that is forbidden (*push_dir: the way out).
   double nearest(const Vec3& q_m, double max_m, Vec3* closest_m, Vec3* push_dir) const;
@@ -71,6 +74,8 @@ class SeenFreeSpace {
   cloud::Intrinsics K_;
   Eigen::Isometry3d T_cam_cloud_ = Eigen::Isometry3d::Identity(), T_cloud_cam_ = Eigen::Isometry3d::Identity();
   std::vector<float> range_m_;    // kHole / measured range / +inf (imposes nothing)
+  std::vector<Eigen::Vector3f> ray_;  // unit ray of each pixel centre (camera frame)
+  std::vector<std::uint8_t> covered_;  // the half-line starts at a point of the cloud
   static constexpr int kTile = 8;
   int tiles_x_ = 0, tiles_y_ = 0;
   std::vector<float> tile_min_m_;  // smallest range in each kTile x kTile tile

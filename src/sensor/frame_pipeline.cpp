@@ -57,19 +57,19 @@ cloud::DepthView make_view(const cloud::Intrinsics& K, const Iso3& T_base_cam, s
   v.T_cloud_cam = T_base_cam;
   v.range_m = std::move(raw_range);
   v.label.assign(v.range_m.size(), cloud::kLabelNone);
-  std::vector<bool> in_cloud(v.range_m.size(), false);
+  v.in_cloud.assign(v.range_m.size(), 0);
   for (std::size_t k = 0; k < pix_kept.size(); ++k) {
     const std::size_t i = pix_kept[k];
     v.range_m[i] = filtered.p_cam_m[i].norm();
     v.label[i] = cloud.label[k];
-    in_cloud[i] = true;
+    v.in_cloud[i] = 1;
   }
   for (std::size_t i : pix_arm) v.range_m[i] = cloud::DepthView::kUnconstrained;
   release_arm_outline(v, kArmOutline_px);
   // Readings the median removed near the arm (flying pixels at its outline); the pass-through
   // removed only readings outside the workspace, where the arm never is.
   for (std::size_t i = 0; i < v.range_m.size(); ++i) {
-    if (in_cloud[i] || !passed.is_valid(i) || !std::isfinite(v.range_m[i])) continue;
+    if (v.in_cloud[i] || !passed.is_valid(i) || !std::isfinite(v.range_m[i])) continue;
     const int u = static_cast<int>(i % static_cast<std::size_t>(K.width)), row = static_cast<int>(i / static_cast<std::size_t>(K.width));
     const Eigen::Vector3d ray((u - K.cx_px) / K.fx_px, (row - K.cy_px) / K.fy_px, 1.0);
     const Eigen::Vector3d p_base = T_base_cam * (static_cast<double>(v.range_m[i]) * ray.normalized());

@@ -28,6 +28,7 @@ void OcclusionMemory::apply(SceneCloud& f, const std::vector<std::uint32_t>& pix
     v.range_m[i] = range_m_[i];
     v.label[i] = cloud::kLabelNone;
     if (!p_m_[i].allFinite()) continue;
+    if (v.in_cloud.size() == N) v.in_cloud[i] = 1;
     c.p_m.push_back(p_m_[i]);
     if (c.has_rgb()) c.rgb.push_back(0);
     if (c.has_labels()) c.label.push_back(cloud::kLabelNone);

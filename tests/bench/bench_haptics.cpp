@@ -9,6 +9,7 @@
 // dropouts) and on the work cell's own synthetic-Kinect cloud:
 //   BM_HapticTick/<backend>/<pixels>/<path>         pixels 76800 (320x240) or 307200 (640x480)
 //   BM_HapticTick/<backend>/kinect_workcell/<path>  the cloud of KinectCloudEngine.* (slide, push)
+//   BM_HapticTick/pcavr/kinect_workcell_seen_free/<path>  the same with the seen-free-space constraint
 // with path tour (the path above), slide, push or corner (see the path functions). These run a
 // fixed number of whole laps (the same ticks for every back-end) after an untimed lead-in, and
 // report tick_median_us, tick_mean_us, tick_p99_us, contact_frac and max_hip_proxy_m.
@@ -154,6 +155,7 @@ void BM_HapticTick(benchmark::State& state, std::string backend) {
     state.counters["tick_p99_us"] = us[std::min(us.size() - 1, us.size() * 99 / 100)];
   }
   state.counters["contact_frac"] = ticks > 0 ? double(contacts) / ticks : 0;
+  state.counters["seen_free_space"] = model.unseen().uses_depth_map();
   state.counters["pred_per_tick"] = ticks > 0 ? double(predictions) / ticks : 0;
   state.counters["repel_frac"] = ticks > 0 ? double(repelled) / ticks : 0;
   state.counters["path_within_Rl"] = double(near) / double(path.size());
@@ -262,6 +264,7 @@ HipPath workcell_path(const std::string& name) {
 struct BenchCloud {
   cloud::PointCloud cloud;
   std::vector<cloud::Cluster> clusters;
+  cloud::DepthView view;  // kinect_workcell: the frame's depth, for the seen free space
   std::vector<std::int32_t> target_labels;
   std::string error;
 };
@@ -286,6 +289,7 @@ const BenchCloud& bench_cloud(const std::string& key) {
       pipeline.process(world, rng, frame);
       b.cloud = std::move(frame.cloud);
       b.clusters = std::move(frame.clusters);
+      b.view = std::move(frame.view);
     } catch (const std::exception& e) {
       b.error = std::string("kinect_workcell cloud: ") + e.what();
     }
@@ -297,7 +301,8 @@ const BenchCloud& bench_cloud(const std::string& key) {
   return cache.emplace(key, std::move(b)).first->second;
 }
 
-void BM_HapticTickPath(benchmark::State& state, std::string backend, std::string cloud_key, std::string path_name) {
+void BM_HapticTickPath(benchmark::State& state, std::string backend, std::string cloud_key, std::string path_name,
+                       bool seen_free = false) {
   const BenchCloud& c = bench_cloud(cloud_key);
   if (!c.error.empty()) {
     state.SkipWithError(c.error.c_str());
@@ -307,7 +312,7 @@ void BM_HapticTickPath(benchmark::State& state, std::string backend, std::string
   }
   haptics::ConstraintModel model(settings_for(backend));
   model.set_target_labels(c.target_labels);
-  model.update_cloud(c.cloud, c.clusters);
+  model.update_cloud(c.cloud, c.clusters, seen_free && !c.view.empty() ? &c.view : nullptr);
   const HipPath path = cloud_key == "kinect_workcell" ? workcell_path(path_name) : kinect_like_path(path_name);
   const std::vector<Vec3>& lap = path.lap;
   int near = 0;
@@ -349,6 +354,7 @@ void BM_HapticTickPath(benchmark::State& state, std::string backend, std::string
     state.counters["tick_p99_us"] = us[std::min(us.size() - 1, us.size() * 99 / 100)];
   }
   state.counters["contact_frac"] = ticks > 0 ? double(contacts) / ticks : 0;
+  state.counters["seen_free_space"] = model.unseen().uses_depth_map();
   state.counters["max_hip_proxy_m"] = max_gap;
   state.counters["mean_hip_proxy_m"] = ticks > 0 ? sum_gap / ticks : 0;
   state.counters["mean_xy_lag_m"] = ticks > 0 ? sum_xy / ticks : 0;
@@ -406,13 +412,18 @@ void register_all() {
   for (const std::string pts : {"76800", "307200"})
     for (const std::string path : {"tour", "slide", "push", "corner"})
       for (const std::string b : {"pcavr", "pcl_kdtree", "pcl_octree"})
-        benchmark::RegisterBenchmark(("BM_HapticTick/" + b + "/" + pts + "/" + path).c_str(), BM_HapticTickPath, b, pts, path)
+        benchmark::RegisterBenchmark(("BM_HapticTick/" + b + "/" + pts + "/" + path).c_str(), BM_HapticTickPath, b, pts, path, false)
             ->Iterations(iterations(kinect_like_path(path).lap.size()))->Unit(benchmark::kMicrosecond);
   for (const std::string path : {"slide", "push"})
     for (const std::string b : {"pcavr", "pcl_kdtree", "pcl_octree"})
       benchmark::RegisterBenchmark(("BM_HapticTick/" + b + "/kinect_workcell/" + path).c_str(), BM_HapticTickPath, b,
-                                   std::string("kinect_workcell"), path)
+                                   std::string("kinect_workcell"), path, false)
           ->Iterations(iterations(workcell_path(path).lap.size()))->Unit(benchmark::kMicrosecond);
+  // Issue 12: the same ticks with the seen-free-space constraint on the frame's depth map.
+  for (const std::string path : {"slide", "push"})
+    benchmark::RegisterBenchmark(("BM_HapticTick/pcavr/kinect_workcell_seen_free/" + path).c_str(), BM_HapticTickPath,
+                                 std::string("pcavr"), std::string("kinect_workcell"), path, true)
+        ->Iterations(iterations(workcell_path(path).lap.size()))->Unit(benchmark::kMicrosecond);
 }
 
 }  // namespace

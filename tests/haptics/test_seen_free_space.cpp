@@ -218,6 +218,44 @@ TEST(SeenFreeSpace, RandomPathsNeverStepBehindTheMeasuredSurface) {
   EXPECT_GE(worst_clearance, kRc - 1e-5);
 }
 
+TEST(SeenFreeSpace, StartsThatAreCloudPointsAreLeftToThePointConstraint) {
+  // Every reading of the scene is a point of its cloud. Marked so, the seen free space leaves the
+  // surfaces the camera faces to the points: sliding over the plate's face and the wall gives
+  // exactly the points' route, and random paths still never enter unseen space.
+  Scene sc = make_scene(200, 150, 0.75, 0.06, 0.06, -0.15, 0.04);
+  sc.view.in_cloud.assign(sc.view.range_m.size(), 0);
+  for (std::size_t i = 0; i < sc.view.range_m.size(); ++i) sc.view.in_cloud[i] = sc.view.range_m[i] > 0;
+  ConstraintModel points(settings(SeenFreeMode::kOff)), seen(settings(SeenFreeMode::kDepthMap));
+  points.update_cloud(sc.cloud, {}, &sc.view);
+  seen.update_cloud(sc.cloud, {}, &sc.view);
+  for (const auto& [from, to] : {std::pair{Vec3(-0.03, -0.03, 0.7), Vec3(0.03, 0.02, 0.76)},    // over the plate's face
+                                 std::pair{Vec3(0.15, 0.1, 0.9), Vec3(0.2, -0.05, 1.02)}}) {   // over the wall
+    ConstraintState sp, ss;
+    TickOutput op, os;
+    for (int i = 0; i <= 400; ++i) {
+      const Vec3 hip = from + (std::min(i, 300) / 300.0) * (to - from);
+      tick(points, sp, hip, op);
+      tick(seen, ss, hip, os);
+      ASSERT_EQ(op.proxy_m, os.proxy_m) << i;
+    }
+    EXPECT_TRUE(os.in_contact);
+  }
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> ux(-0.2, 0.2), uz(0.6, 1.05);
+  double worst_clearance = 1e300;
+  for (int path = 0; path < 300; ++path) {
+    ConstraintState st;
+    TickOutput out;
+    const Vec3 from(ux(rng), ux(rng), 0.5), to(ux(rng), ux(rng), uz(rng));
+    if (from.x() > -0.11 && from.x() < -0.04 && std::abs(from.y()) < 0.035) continue;  // in the hole's rays
+    for (int i = 0; i <= 100; ++i) {
+      tick(seen, st, from + (i / 100.0) * (to - from), out);
+      if (i % 10 == 0) worst_clearance = std::min(worst_clearance, distance_to_unseen(sc.view, out.proxy_m));
+    }
+  }
+  EXPECT_GE(worst_clearance, kRc - 1e-5);
+}
+
 TEST(SeenFreeSpace, SupportColumnsCloseTheSpaceUnderASeenPoint) {
   // A z-up cloud: one floating patch of object points at z = 0.1 over the origin; its columns go down.
   cloud::PointCloud c;
