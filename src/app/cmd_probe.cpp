@@ -8,6 +8,7 @@
 
 #include "app/args.hpp"
 #include "app/command.hpp"
+#include "cloud/hole_fill.hpp"
 #include "cloud/pcd_io.hpp"
 #include "core/error.hpp"
 #include "core/files.hpp"
@@ -65,7 +66,7 @@ int run_probe(const std::vector<std::string>& argv) {
   const op::DeviceSpec device = op::device_preset(args.value("device", "geomagic_touch"));
   std::size_t dropped = 0;
   cloud::PcdGrid grid;
-  const cloud::PointCloud cloud = cloud::read_pcd(cloud_file, &dropped, &grid);
+  cloud::PointCloud cloud = cloud::read_pcd(cloud_file, &dropped, &grid);
   const ToolPath path = load_tool_path_csv(path_file);  // HIP path, cloud frame
   haptics::ConstraintModel model(settings, config_file);
   std::vector<std::int32_t> target_labels;
@@ -85,6 +86,8 @@ int run_probe(const std::vector<std::string>& argv) {
   std::string no_view = "the cloud is not organised (HEIGHT 1)";
   std::optional<cloud::DepthView> view;
   if (grid.width > 0) view = cloud::view_from_organized(grid.width, grid.height, grid.p_m, grid.label, grid.T_cloud_sensor, &no_view);
+  // Its small holes are filled first, from their farther side, as the camera pipeline does.
+  const std::size_t filled = view ? cloud::fill_view_holes(*view, cloud, cloud::HoleFillSettings{}) : 0;
   const auto b0 = std::chrono::steady_clock::now();
   model.update_cloud(cloud, {}, view ? &*view : nullptr);
   const double build_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - b0).count();
@@ -142,6 +145,7 @@ int run_probe(const std::vector<std::string>& argv) {
   summary["depenetrations"] = state.depenetrations;
   summary["max_penetration_m"] = max_pen;
   summary["seen_free_space"] = seen_free_summary(model, view ? "" : no_view);
+  if (view) summary["hole_pixels_filled"] = filled;
   // How far the proxy (the tool centre) ever went behind the surface the camera measured along
   // its own ray (m; negative: it stayed that far in front of it). Organised captures only.
   if (view) summary["max_behind_measured_m"] = max_behind;
@@ -181,8 +185,9 @@ PCAVR_COMMAND("probe", "run the haptic constraint engine over a PCD cloud along 
               "build time, tick median and p99, which forbidden regions applied). An organised PCD is a\n"
               "camera's capture: its VIEWPOINT header is the camera's pose, and the space it did not see\n"
               "to be free (behind the measured surface, along rays without a reading) is forbidden too\n"
-              "(regional.seen_free_space); summary.json then says how far the proxy ever went behind the\n"
-              "measured surface along its ray.\n\n"
+              "(regional.seen_free_space), after its small holes are filled from their farther side (the\n"
+              "camera pipeline's hole filling); summary.json then says how many pixels were filled and how\n"
+              "far the proxy ever went behind the measured surface along its ray.\n\n"
               "  --path FILE        HIP path: rows 't, x, y, z' (s, m), linearly interpolated per tick\n"
               "  --out DIR          output folder (created; files are written atomically)\n"
               "  --config FILE      constraint parameters (default config/haptics.yaml;\n"

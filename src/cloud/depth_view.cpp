@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "cloud/hole_fill.hpp"
+
 namespace pcavr::cloud {
 namespace {
 
@@ -64,6 +66,35 @@ std::optional<DepthView> view_from_organized(int width, int height, const std::v
     if (i < labels.size()) view.label[i] = labels[i];
   }
   return view;
+}
+
+std::size_t fill_view_holes(DepthView& view, PointCloud& cloud, const HoleFillSettings& s) {
+  const int W = view.K.width, H = view.K.height;
+  DepthImage z;
+  z.width = W;
+  z.height = H;
+  z.z_m.assign(view.range_m.size(), 0.0f);
+  const auto ray = [&](int u, int v) { return Eigen::Vector3d((u - view.K.cx_px) / view.K.fx_px, (v - view.K.cy_px) / view.K.fy_px, 1.0); };
+  for (int v = 0; v < H; ++v)
+    for (int u = 0; u < W; ++u) {
+      const float r = view.range_m[view.pixel(u, v)];
+      if (r > 0 && std::isfinite(r)) z.z_m[view.pixel(u, v)] = static_cast<float>(r / ray(u, v).norm());
+    }
+  std::vector<std::uint8_t> filled;
+  const HoleFillCounts counts = fill_holes(z, s, &filled);
+  if (view.in_cloud.size() != view.range_m.size()) view.in_cloud.assign(view.range_m.size(), 0);
+  for (int v = 0; v < H; ++v)
+    for (int u = 0; u < W; ++u) {
+      const std::size_t i = view.pixel(u, v);
+      if (!filled[i]) continue;
+      const Eigen::Vector3d p_cam = static_cast<double>(z.z_m[i]) * ray(u, v);
+      view.range_m[i] = static_cast<float>(p_cam.norm());
+      view.in_cloud[i] = 1;
+      cloud.p_m.push_back((view.T_cloud_cam * p_cam).cast<float>());
+      if (cloud.has_rgb()) cloud.rgb.push_back(0);
+      if (cloud.has_labels()) cloud.label.push_back(kLabelNone);
+    }
+  return counts.filled_px;
 }
 
 }  // namespace pcavr::cloud

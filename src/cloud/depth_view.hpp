@@ -41,4 +41,11 @@ std::optional<DepthView> view_from_organized(int width, int height, const std::v
                                              const std::vector<std::int32_t>& labels, const Eigen::Isometry3d& T_cloud_sensor,
                                              std::string* why_not);
 
+struct HoleFillSettings;
+
+// Fills the view's small holes (cloud/hole_fill.hpp, on its depth along the optical axis) and
+// adds each filled pixel's point to `cloud` (the view's cloud frame, labelled kLabelNone), as
+// the frame pipeline fills a camera's depth before its cloud is built. Returns the pixels filled.
+std::size_t fill_view_holes(DepthView& view, PointCloud& cloud, const HoleFillSettings& s);
+
 }  // namespace pcavr::cloud
