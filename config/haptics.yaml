@@ -8,6 +8,7 @@ regional:
   clearance_m: 0.001            # RR beyond the tool surface: proxy held 11 mm from the points
   stiffness_N_per_m: 800.0      # K: 1 mm -> 0.8 N; Geomagic Touch renders ~1.2 N/mm at most
   damping_N_s_per_m: 2.0        # B, on the HIP velocity into the surface only
+  velocity_time_constant_s: 0.01  # that velocity low-passed: one 0.275 mm encoder count gives 0.055 N, not 0.55 N
   target_forbidden: true        # paper 000 (Task II reaches the target area, never enters it)
   max_slide_iterations: 4
   slide_lift_m: 0.0002

@@ -10,6 +10,7 @@ regional:
   clearance_m: 0.001            # RR = R_f (paper 000: "RR is the pre-set value of R_f")
   stiffness_N_per_m: 10.0       # K
   damping_N_s_per_m: 0.1        # B
+  velocity_time_constant_s: 0.0 # V_HIP as the papers write it: the one-tick difference
   target_forbidden: true
 guidance:
   method: laff

@@ -6,6 +6,7 @@
 #include <new>
 
 #include "core/error.hpp"
+#include "core/low_pass.hpp"
 #include "haptics/guidance_math.hpp"
 
 namespace pcavr::haptics {
@@ -211,6 +212,12 @@ bool project_to_planes(const Vec3& x0, const Plane* pl, int count, Vec3* out) {
   return true;
 }
 
+// The proxy moved back by the slide lift along n, but never past the HIP's height along n: the
+// spring's normal part goes from 0 at the unlifted plane, and never pulls.
+Vec3 unlifted(const Vec3& p, const Vec3& hip, const Vec3& n, double lift_m) {
+  return p - std::min(lift_m, std::max(0.0, n.dot(p - hip))) * n;
+}
+
 }  // namespace
 
 LocalSurface surface_at(const SpatialIndex& index, std::uint32_t mask, const Vec3& q_m, double radius_m, SumPrecision precision) {
@@ -378,7 +385,10 @@ void tick(const ConstraintModel& model, ConstraintState& st, const Vec3& hip_in,
     st.started = true;
     st.proxy_m = st.prev_proxy_m = st.prev_hip_m = hip;
   }
-  const Vec3 v_hip = (hip - st.prev_hip_m) / dt;
+  // The damping's HIP velocity: the one-tick difference low-passed (first order), so that one
+  // encoder count does not give a one-tick damping spike.
+  st.v_hip_m_per_s = low_pass_step(st.v_hip_m_per_s, Vec3((hip - st.prev_hip_m) / dt), low_pass_gain(dt, R.velocity_time_constant_s));
+  const Vec3& v_hip = st.v_hip_m_per_s;
   Vec3 p = st.proxy_m;
   bool contact = false;
   Vec3 n_contact = st.contact_normal;
@@ -413,6 +423,7 @@ void tick(const ConstraintModel& model, ConstraintState& st, const Vec3& hip_in,
   int n_planes = 0;
   Vec3 goal = hip;
   int iters = 0;
+  bool on_lifted_plane = false;  // the proxy ended on a slide goal, slide_lift_m above its plane
   for (; iters < R.max_slide_iterations; ++iters) {
     const Vec3 d = goal - p;
     const double L = d.norm();
@@ -429,6 +440,7 @@ void tick(const ConstraintModel& model, ConstraintState& st, const Vec3& hip_in,
     }
     if (t > 1.0) {
       p = goal;
+      on_lifted_plane = n_planes > 0;
       break;
     }
     contact = true;
@@ -479,7 +491,11 @@ void tick(const ConstraintModel& model, ConstraintState& st, const Vec3& hip_in,
   out.in_contact = contact;
   out.slide_iterations = iters;
   out.predictions = predictions;
-  out.f_regional_N = contact ? regional_force(p, hip, v_hip, n_contact, R.stiffness_N_per_m, R.damping_N_s_per_m) : Vec3::Zero();
+  // The lift keeps the slide clear of point bumps; it is no part of the surface, so the spring of
+  // eq. (17) is anchored on the unlifted plane and a HIP crossing it feels no K * lift step.
+  const Vec3 anchor = on_lifted_plane ? unlifted(p, hip, n_contact, R.slide_lift_m) : p;
+  out.f_regional_N =
+      contact ? regional_force(anchor, hip, v_hip, n_contact, R.stiffness_N_per_m, R.damping_N_s_per_m) : Vec3::Zero();
   out.f_repulsive_N = G.gain_N_m * u_rep;
   out.f_attractive_N = G.gain_N_m * u_att;
   const Vec3 f_guidance = guidance_force(G.gain_N_m, u_rep, u_att);  // eq. (16)

@@ -64,6 +64,7 @@ struct ConstraintState {
   Vec3 proxy_m = Vec3::Zero();       // tool centre (REE), cloud frame
   Vec3 prev_proxy_m = Vec3::Zero();
   Vec3 prev_hip_m = Vec3::Zero();
+  Vec3 v_hip_m_per_s = Vec3::Zero();  // low-passed HIP velocity (regional.velocity_time_constant_s)
   Vec3 contact_normal = Vec3::UnitZ();
   DeviceState device;
   std::uint64_t ticks = 0;

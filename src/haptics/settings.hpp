@@ -16,6 +16,9 @@ struct RegionalSettings {
   double clearance_m = 0.001;         // RR beyond the tool surface: proxy held at tool_radius + RR
   double stiffness_N_per_m = 800.0;   // K of eq. (17)
   double damping_N_s_per_m = 2.0;     // B of eq. (17)
+  // B acts on a low-passed HIP velocity, as device drivers give it: the one-tick difference of
+  // the encoder-quantised HIP is 0.275 m/s per count in 1 ms (0.55 N of damping for one tick).
+  double velocity_time_constant_s = 0.01;
   bool target_forbidden = true;       // target points are forbidden too (paper 000); false: paper 001
   int max_slide_iterations = 4;       // god-object sweep + slide steps per tick
   double slide_lift_m = 0.0002;       // slide goal lifted above the isosurface, clears point bumps
@@ -27,6 +30,8 @@ struct RegionalSettings {
     v("clearance_m", clearance_m, "RR: isosurface offset beyond the tool surface (m)", config::Range{0.0, 0.05});
     v("stiffness_N_per_m", stiffness_N_per_m, "K (N/m)", config::Range{0.0, 1e5});
     v("damping_N_s_per_m", damping_N_s_per_m, "B (N s/m)", config::Range{0.0, 1e3});
+    v("velocity_time_constant_s", velocity_time_constant_s, "low-pass of the HIP velocity B acts on (s; 0: one-tick difference)",
+      config::Range{0.0, 1.0});
     v("target_forbidden", target_forbidden, "target points are a forbidden region");
     v("max_slide_iterations", max_slide_iterations, "sweep/slide steps per tick", config::Range{1, 16});
     v("slide_lift_m", slide_lift_m, "slide goal lift above the isosurface (m)", config::Range{0.0, 0.005});

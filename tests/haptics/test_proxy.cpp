@@ -109,8 +109,9 @@ TEST(Proxy, PressingOnAPlaneHoldsTheProxyAtTheOffsetAndPushesBack) {
   EXPECT_NEAR(out.proxy_m.z(), rc + s.regional.slide_lift_m, 1e-4);
   EXPECT_NEAR(out.proxy_m.x(), 0.0398, 1e-3);  // slid with the HIP
   EXPECT_TRUE(out.in_contact);
-  // eq. (17): K (proxy - HIP), the HIP 21 mm below the proxy
-  EXPECT_NEAR(out.f_regional_N.z(), s.regional.stiffness_N_per_m * (out.proxy_m.z() + 0.01), 0.05);
+  // eq. (17): K (proxy - HIP) from the unlifted plane (the slide lift pulls no force), the HIP
+  // 21 mm below the proxy
+  EXPECT_NEAR(out.f_regional_N.z(), s.regional.stiffness_N_per_m * (out.proxy_m.z() - s.regional.slide_lift_m + 0.01), 0.05);
   // Without guidance the device is commanded the regional force as it is (the device model
   // limits it, op::renderable_force).
   EXPECT_EQ(out.f_device_N, out.f_regional_N);

@@ -35,8 +35,8 @@ TEST(ConstraintsStep, AHipPressedIntoThePlaneLeavesTheProxyOnItAndPushesBack) {
   // The proxy rests on the isosurface tool_radius + clearance above the points.
   EXPECT_NEAR(out.proxy_m.z(), R.tool_radius_m + R.clearance_m, 1e-3);
   EXPECT_NEAR(out.proxy_m.head<2>().norm(), 0.0, 1e-9);
-  // Paper 000 eq. 17 at rest: K (proxy - HIP).
-  EXPECT_NEAR(out.f_regional_N.z(), R.stiffness_N_per_m * (out.proxy_m.z() + 0.002), 1e-6);
+  // Paper 000 eq. 17 at rest: K (proxy - HIP), the proxy taken on the plane below the slide lift.
+  EXPECT_NEAR(out.f_regional_N.z(), R.stiffness_N_per_m * (out.proxy_m.z() - R.slide_lift_m + 0.002), 1e-6);
   EXPECT_EQ(out.f_device_N, out.f_regional_N);  // no guidance; the device model limits it
 }
 
