@@ -161,61 +161,136 @@ class PushSink final : public NeighbourSink {
   double r2_;
 };
 
-// Half-space n.x >= c of the god-object's constraint set.
-struct Plane {
-  Vec3 n;
-  double c;
-};
+using Plane = ContactPlane;
 
-// Closest point to x0 satisfying every plane (at most 3, active-set); false when degenerate.
-bool project_to_planes(const Vec3& x0, const Plane* pl, int count, Vec3* out) {
-  int active[3];
+// Least-norm point of x0 + N lambda on the planes of `subset` (bit i: plane i), N^T x = c.
+bool project_onto_subset(const Vec3& x0, const Plane* pl, int count, unsigned subset, Vec3* out) {
+  int idx[3];
   int na = 0;
-  Vec3 x = x0;
-  for (int pass = 0; pass < 3; ++pass) {
-    bool changed = false;
-    for (int i = 0; i < count; ++i) {
-      if (pl[i].n.dot(x) >= pl[i].c - 1e-12) continue;
-      bool already = false;
-      for (int k = 0; k < na; ++k) already |= active[k] == i;
-      if (already || na == 3) return false;
-      active[na++] = i;
-      changed = true;
-      // Least-norm correction onto the active planes: x = x0 + N lambda, N^T x = c.
-      Eigen::Matrix3d G = Eigen::Matrix3d::Identity();
-      Vec3 rhs = Vec3::Zero();
-      Eigen::Matrix<double, 3, 3> N = Eigen::Matrix3d::Zero();
-      for (int k = 0; k < na; ++k) N.col(k) = pl[active[k]].n;
-      for (int a = 0; a < na; ++a) {
-        rhs[a] = pl[active[a]].c - pl[active[a]].n.dot(x0);
-        for (int b = 0; b < na; ++b) G(a, b) = pl[active[a]].n.dot(pl[active[b]].n);
-      }
-      Vec3 lambda = Vec3::Zero();
-      if (na == 1) {
-        lambda[0] = rhs[0];
-      } else if (na == 2) {
-        const double det = G(0, 0) * G(1, 1) - G(0, 1) * G(1, 0);
-        if (std::abs(det) < 1e-6) return false;
-        lambda[0] = (G(1, 1) * rhs[0] - G(0, 1) * rhs[1]) / det;
-        lambda[1] = (G(0, 0) * rhs[1] - G(1, 0) * rhs[0]) / det;
-      } else {
-        if (std::abs(G.determinant()) < 1e-6) return false;
-        lambda = G.inverse() * rhs;
-      }
-      x = x0 + N * lambda;
-    }
-    if (!changed) break;
-  }
   for (int i = 0; i < count; ++i)
-    if (pl[i].n.dot(x) < pl[i].c - 1e-9) return false;
+    if (subset >> i & 1u) idx[na++] = i;
+  Eigen::Matrix3d G = Eigen::Matrix3d::Identity();
+  Vec3 rhs = Vec3::Zero();
+  for (int a = 0; a < na; ++a) {
+    rhs[a] = pl[idx[a]].c - pl[idx[a]].n.dot(x0);
+    for (int b = 0; b < na; ++b) G(a, b) = pl[idx[a]].n.dot(pl[idx[b]].n);
+  }
+  Vec3 lambda = Vec3::Zero();
+  if (na == 1) {
+    lambda[0] = rhs[0];
+  } else if (na == 2) {
+    const double det = G(0, 0) * G(1, 1) - G(0, 1) * G(1, 0);
+    if (std::abs(det) < 1e-6) return false;
+    lambda[0] = (G(1, 1) * rhs[0] - G(0, 1) * rhs[1]) / det;
+    lambda[1] = (G(0, 0) * rhs[1] - G(1, 0) * rhs[0]) / det;
+  } else {
+    if (std::abs(G.determinant()) < 1e-6) return false;
+    lambda = G.inverse() * rhs;
+  }
+  Vec3 x = x0;
+  for (int a = 0; a < na; ++a) x += lambda[a] * pl[idx[a]].n;
   *out = x;
   return true;
+}
+
+// Closest point to x0 satisfying every plane (at most 3); false when none is found. The exact
+// small QP: the projection onto each subset of the planes, the nearest feasible one wins. (A
+// greedy active set that never released a plane left the proxy in the crease of a noisy point's
+// plane and the surface's plane, a corner the true constraint set does not have: the proxy stuck
+// on the Kinect cloud while the HIP slid on.)
+bool project_to_planes(const Vec3& x0, const Plane* pl, int count, Vec3* out) {
+  const auto feasible = [&](const Vec3& x) {
+    for (int i = 0; i < count; ++i)
+      if (pl[i].n.dot(x) < pl[i].c - 1e-9) return false;
+    return true;
+  };
+  if (feasible(x0)) {
+    *out = x0;
+    return true;
+  }
+  bool found = false;
+  double best = 0;
+  for (unsigned subset = 1; subset < (1u << count); ++subset) {
+    Vec3 x;
+    if (!project_onto_subset(x0, pl, count, subset, &x) || !feasible(x)) continue;
+    const double d2 = (x - x0).squaredNorm();
+    if (!found || d2 < best) {
+      best = d2;
+      *out = x;
+      found = true;
+    }
+  }
+  return found;
 }
 
 // The proxy moved back by the slide lift along n, but never past the HIP's height along n: the
 // spring's normal part goes from 0 at the unlifted plane, and never pulls.
 Vec3 unlifted(const Vec3& p, const Vec3& hip, const Vec3& n, double lift_m) {
   return p - std::min(lift_m, std::max(0.0, n.dot(p - hip))) * n;
+}
+
+// The planes the proxy ended the last tick on that it still touches, re-linearised at p (an
+// exact contact's plane turns about its point as the sphere rolls on it). Holding them makes a
+// still HIP a fixed point of sweep and slide: without them each tick started over from the HIP
+// and the proxy alternated between the planes of two noisy points, 0.2-0.8 mm apart.
+// An implicit plane is re-evaluated from the surface at p (st.surface, computed at the end of
+// the last tick), kept while it still agrees with the held one.
+int held_planes(const ConstraintState& st, std::uint64_t cloud_version, const Vec3& p, double rc, double lift_m, Plane* out) {
+  if (st.held_cloud_version != cloud_version) return 0;  // a new frame: its points are others
+  int n = 0;
+  for (int k = 0; k < st.n_held; ++k) {
+    Plane pl = st.held[static_cast<std::size_t>(k)];
+    if (pl.exact) {
+      const Vec3 m = p - pl.q_m;
+      const double d = m.norm();
+      if (!(d > 0) || d > rc + 2 * lift_m) continue;  // rolled off that point
+      pl.n = m / d;
+      pl.c = pl.n.dot(pl.q_m) + rc + lift_m;
+    } else {
+      const LocalSurface& s = st.surface;
+      if (!s.valid || s.en.dot(pl.n) < kSmoothNormalCos) continue;  // left that face
+      pl.n = s.en;
+      pl.c = s.en.dot(s.ep_m) + rc + lift_m;
+      if (pl.n.dot(p) - pl.c > lift_m) continue;  // lifted off it (over a point)
+    }
+    out[n++] = pl;
+  }
+  return n;
+}
+
+// The anchor of eq. (17)'s spring. On a face, paper 000 eq. (18)'s proxy: the HIP projected onto
+// the isosurface at rc of the implicit surface at the god-object proxy. That surface is a smooth
+// (Wendland-weighted) mean of ~100 points, so the force does not follow the proxy's hops between
+// single noisy points, whose balls the exact sweep must respect (0.2 N jumps at K = 200 N/m on
+// the Kinect cloud). Where the two anchors part by more than the cloud's noise (an edge, where
+// the implicit surface rounds the face; a concave corner, where it bulges out), the god-object
+// anchor: fully beyond 2 noise_m, blended in between, so that no switch jumps.
+Vec3 spring_anchor(const LocalSurface& s, const Vec3& anchor_god, const Vec3& hip, const Vec3& n_contact, double rc,
+                   double noise_m, Vec3* n) {
+  *n = n_contact;
+  if (!s.valid || !(noise_m > 0)) return anchor_god;
+  const Vec3 eq18 = hip + std::max(0.0, rc - implicit_value(s, hip)) * s.en;
+  const double w = std::clamp(2.0 - (eq18 - anchor_god).norm() / noise_m, 0.0, 1.0);
+  if (!(w > 0)) return anchor_god;
+  const Vec3 nb = w * s.en + (1 - w) * n_contact;
+  if (nb.norm() > 1e-9) *n = nb.normalized();
+  return w * eq18 + (1 - w) * anchor_god;
+}
+
+// Keeps the planes that hold g (the HIP projected onto them): the others would only fill the
+// three slots, and a fourth contact on the way would then end the slide (a stuck proxy).
+int active_planes(Plane* pl, int n, const Vec3& g) {
+  int kept = 0;
+  for (int k = 0; k < n; ++k)
+    if (pl[k].n.dot(g) - pl[k].c < 1e-9) pl[kept++] = pl[k];
+  return kept;
+}
+
+// At most kMaxSlide_m from p towards g: a HIP far behind a tilted plane (a noisy point at the
+// side of the sphere) projects far along it; the proxy gets there over the next steps and ticks.
+Vec3 bounded_goal(const Vec3& p, const Vec3& g) {
+  const Vec3 step = g - p;
+  return step.norm() > kMaxSlide_m ? Vec3(p + (kMaxSlide_m / step.norm()) * step) : g;
 }
 
 }  // namespace
@@ -365,6 +440,7 @@ void ConstraintModel::update_cloud(const cloud::PointCloud& c, const std::vector
     }
   }
   stats_ = index_->build(c.p_m, slot_);
+  ++cloud_version_;
 }
 
 void tick(const ConstraintModel& model, ConstraintState& st, const Vec3& hip_in, TickOutput& out) {
@@ -420,14 +496,25 @@ void tick(const ConstraintModel& model, ConstraintState& st, const Vec3& hip_in,
   //    onto the contact's constraint planes (the isosurface at offset rc of the local implicit
   //    surface, eq. 18, when its normal agrees with the contact; else the contact's tangent plane).
   Plane planes[3];
-  int n_planes = 0;
+  int n_planes = held_planes(st, model.cloud_version(), p, rc, R.slide_lift_m, planes);
   Vec3 goal = hip;
+  if (n_planes > 0 && project_to_planes(hip, planes, n_planes, &goal)) {
+    n_planes = active_planes(planes, n_planes, goal);
+    goal = bounded_goal(p, goal);
+  } else {
+    n_planes = 0;
+    goal = hip;
+  }
   int iters = 0;
   bool on_lifted_plane = false;  // the proxy ended on a slide goal, slide_lift_m above its plane
   for (; iters < R.max_slide_iterations; ++iters) {
     const Vec3 d = goal - p;
     const double L = d.norm();
-    if (!(L > 1e-9)) break;
+    if (!(L > 1e-9)) {
+      on_lifted_plane = (goal - hip).squaredNorm() > 0;  // at a projected goal: the proxy is held
+      contact |= on_lifted_plane;
+      break;
+    }
     Vec3 q_hit;
     double start_clearance = rc;
     const double t = sweep_sphere(index, forbidden, p, d, rc, &q_hit, inside_checked ? nullptr : &start_clearance);
@@ -440,7 +527,8 @@ void tick(const ConstraintModel& model, ConstraintState& st, const Vec3& hip_in,
     }
     if (t > 1.0) {
       p = goal;
-      on_lifted_plane = n_planes > 0;
+      on_lifted_plane = (goal - hip).squaredNorm() > 0;  // a projected goal: the proxy is held
+      contact |= on_lifted_plane;
       break;
     }
     contact = true;
@@ -453,9 +541,9 @@ void tick(const ConstraintModel& model, ConstraintState& st, const Vec3& hip_in,
     // several faces and is not a constraint, so it is used only when it agrees with the contact.
     // After a stall the exact contact normal is used: it is the true constraint of that point.
     if (!stalled && surf.valid && surf.en.dot(n_exact) > kSmoothNormalCos) {
-      pl = {surf.en, surf.en.dot(surf.ep_m) + rc + R.slide_lift_m};
+      pl = {surf.en, surf.en.dot(surf.ep_m) + rc + R.slide_lift_m, q_hit, false};
     } else {
-      pl = {n_exact, n_exact.dot(p) + R.slide_lift_m};
+      pl = {n_exact, n_exact.dot(p) + R.slide_lift_m, q_hit, true};
     }
     n_contact = pl.n;
     // A plane like one already held replaces it; a fourth means a corner: stop here.
@@ -467,13 +555,17 @@ void tick(const ConstraintModel& model, ConstraintState& st, const Vec3& hip_in,
     if (slot == n_planes) ++n_planes;
     Vec3 g;
     if (!project_to_planes(hip, planes, n_planes, &g)) break;
-    // A bounded slide: at most kMaxSlide_m per step towards the projected HIP. A HIP far behind a
-    // plane whose normal is tilted (a noisy point at the side of the sphere) projects far along
-    // it; the proxy gets there over the next steps and ticks instead of in one long sweep.
-    const Vec3 step = g - p;
-    goal = step.norm() > kMaxSlide_m ? Vec3(p + (kMaxSlide_m / step.norm()) * step) : g;
+    goal = bounded_goal(p, g);  // a bounded slide
   }
   if (contact) ++st.contact_ticks;
+  // The force's eq. (18) surface, queried at eq. (18)'s proxy of the last surface (its fixed
+  // point follows the HIP and the cloud, not the god-object's hops: at the god-object proxy the
+  // normal (q - ep)/|q - ep| tilted 4 deg per 0.8 mm hop); the next tick's held face.
+  const Vec3 q_surface = st.surface.valid ? project_to_isosurface(st.surface, hip, rc) : p;
+  st.surface = contact ? surface_at(index, forbidden, q_surface, rk) : LocalSurface{};
+  st.n_held = contact ? n_planes : 0;
+  for (int k = 0; k < st.n_held; ++k) st.held[static_cast<std::size_t>(k)] = planes[k];
+  st.held_cloud_version = model.cloud_version();
 
   // 3) Guidance at the proxy (the virtual robot's end effector), with the REE velocity.
   const Vec3 v_ree = (p - st.prev_proxy_m) / dt;
@@ -493,9 +585,11 @@ void tick(const ConstraintModel& model, ConstraintState& st, const Vec3& hip_in,
   out.predictions = predictions;
   // The lift keeps the slide clear of point bumps; it is no part of the surface, so the spring of
   // eq. (17) is anchored on the unlifted plane and a HIP crossing it feels no K * lift step.
-  const Vec3 anchor = on_lifted_plane ? unlifted(p, hip, n_contact, R.slide_lift_m) : p;
+  const Vec3 anchor_god = on_lifted_plane ? unlifted(p, hip, n_contact, R.slide_lift_m) : p;
+  Vec3 n_force = n_contact;
+  const Vec3 anchor = contact ? spring_anchor(st.surface, anchor_god, hip, n_contact, rc, R.surface_noise_m, &n_force) : p;
   out.f_regional_N =
-      contact ? regional_force(anchor, hip, v_hip, n_contact, R.stiffness_N_per_m, R.damping_N_s_per_m) : Vec3::Zero();
+      contact ? regional_force(anchor, hip, v_hip, n_force, R.stiffness_N_per_m, R.damping_N_s_per_m) : Vec3::Zero();
   out.f_repulsive_N = G.gain_N_m * u_rep;
   out.f_attractive_N = G.gain_N_m * u_att;
   const Vec3 f_guidance = guidance_force(G.gain_N_m, u_rep, u_att);  // eq. (16)

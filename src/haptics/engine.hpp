@@ -46,6 +46,7 @@ class ConstraintModel {
   bool has_target() const { return has_target_; }
   const Vec3& target_m() const { return target_m_; }
   const cloud::IndexBuildStats& build_stats() const { return stats_; }
+  std::uint64_t cloud_version() const { return cloud_version_; }  // update_cloud() calls so far
   int obstacle_count() const;
 
  private:
@@ -57,6 +58,16 @@ class ConstraintModel {
   bool has_target_ = false, target_fixed_ = false;
   Vec3 target_m_ = Vec3::Zero();
   cloud::IndexBuildStats stats_;
+  std::uint64_t cloud_version_ = 0;
+};
+
+// A constraint plane of the god-object, n . x >= c: the implicit surface's isosurface, or the
+// tangent plane of an exact sphere-point contact with the point q_m (paper 000 eq. 18).
+struct ContactPlane {
+  Vec3 n = Vec3::UnitZ();
+  double c = 0;  // m
+  Vec3 q_m = Vec3::Zero();
+  bool exact = false;
 };
 
 struct ConstraintState {
@@ -66,6 +77,11 @@ struct ConstraintState {
   Vec3 prev_hip_m = Vec3::Zero();
   Vec3 v_hip_m_per_s = Vec3::Zero();  // low-passed HIP velocity (regional.velocity_time_constant_s)
   Vec3 contact_normal = Vec3::UnitZ();
+  // Contact state: the planes the proxy ended the last tick on, of the cloud version it saw.
+  std::array<ContactPlane, 3> held{};
+  int n_held = 0;
+  std::uint64_t held_cloud_version = 0;
+  LocalSurface surface;              // implicit surface at proxy_m (eq. 3-7), of that cloud version
   DeviceState device;
   std::uint64_t ticks = 0;
   std::uint64_t contact_ticks = 0;

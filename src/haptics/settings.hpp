@@ -22,6 +22,10 @@ struct RegionalSettings {
   bool target_forbidden = true;       // target points are forbidden too (paper 000); false: paper 001
   int max_slide_iterations = 4;       // god-object sweep + slide steps per tick
   double slide_lift_m = 0.0002;       // slide goal lifted above the isosurface, clears point bumps
+  // The cloud's surface noise: while the god-object's proxy is within this of paper 000 eq. 18's
+  // proxy (the HIP on the implicit isosurface), the spring pulls to the latter (smooth on a noisy
+  // face); beyond twice this (edges, corners), to the god-object's; 0: always the god-object's.
+  double surface_noise_m = 0.002;
 
   template <class V>
   void visit(V& v) {
@@ -35,6 +39,8 @@ struct RegionalSettings {
     v("target_forbidden", target_forbidden, "target points are a forbidden region");
     v("max_slide_iterations", max_slide_iterations, "sweep/slide steps per tick", config::Range{1, 16});
     v("slide_lift_m", slide_lift_m, "slide goal lift above the isosurface (m)", config::Range{0.0, 0.005});
+    v("surface_noise_m", surface_noise_m, "spring to the implicit isosurface while the proxy is this near it (m)",
+      config::Range{0.0, 0.02});
   }
 };
 

@@ -67,5 +67,59 @@ TEST(RegionalForce, AHipCrossingTheSurfaceFeelsNoStepOfTheSlideLift) {
   EXPECT_LT(jump, 0.01);
 }
 
+// A plane sampled at 2.5 mm with 1 mm of normal noise, at the scenarios' K = 200 N/m and RR = 3 mm.
+struct NoisyPlane {
+  HapticsSettings s = regional_only();
+  cloud::PointCloud cloud = testing::plane_cloud(0.0025, 0.15);
+  NoisyPlane() {
+    s.regional.stiffness_N_per_m = 200.0;
+    s.regional.clearance_m = 0.003;
+    testing::add_noise(cloud, 0.001, 7);
+  }
+  double rest_z_m() const { return s.regional.tool_radius_m + s.regional.clearance_m - 0.003; }
+};
+
+// The held contact planes make a still HIP a fixed point: the proxy does not alternate between
+// the planes of two noisy points, and the force is constant to micronewtons.
+TEST(RegionalForce, AStillHipOnANoisyPlaneGivesAConstantForce) {
+  const NoisyPlane np;
+  ConstraintModel model(np.s);
+  model.update_cloud(np.cloud);
+  ConstraintState st;
+  TickOutput out;
+  for (int k = 0; k < 500; ++k) tick(model, st, Vec3(0.01, 0.02, std::max(np.rest_z_m(), 0.03 - 0.00005 * k)), out);
+  const Vec3 proxy = out.proxy_m, f = out.f_regional_N;
+  for (int k = 0; k < 500; ++k) {
+    tick(model, st, Vec3(0.01, 0.02, np.rest_z_m()), out);
+    EXPECT_EQ(out.proxy_m, proxy);
+    EXPECT_LT((out.f_regional_N - f).norm(), 1e-4);  // eq. (18)'s query point settles (uN)
+  }
+  EXPECT_TRUE(out.in_contact);
+  EXPECT_GT(f.norm(), 0.3);
+}
+
+// Sliding at 5 cm/s over the noisy plane: the proxy does not stick (it keeps up with the HIP) and
+// the force, anchored on the implicit surface (eq. 18), has no tick-to-tick jump over 0.1 N.
+TEST(RegionalForce, SlidingOnANoisyPlaneNeitherSticksNorJumps) {
+  const NoisyPlane np;
+  ConstraintModel model(np.s);
+  model.update_cloud(np.cloud);
+  ConstraintState st;
+  TickOutput out;
+  for (int k = 0; k < 500; ++k) tick(model, st, Vec3(-0.05, 0.0, std::max(np.rest_z_m(), 0.03 - 0.00005 * k)), out);
+  Vec3 prev = out.f_regional_N;
+  double jump = 0, lag = 0;
+  for (int k = 1; k <= 2000; ++k) {  // 10 cm
+    const Vec3 hip(-0.05 + 0.00005 * k, 0.0, np.rest_z_m());
+    tick(model, st, hip, out);
+    jump = std::max(jump, (out.f_regional_N - prev).norm());
+    lag = std::max(lag, (out.proxy_m - hip).head<2>().norm());
+    prev = out.f_regional_N;
+    ASSERT_TRUE(out.in_contact) << k;
+  }
+  EXPECT_LT(lag, 0.003);
+  EXPECT_LE(jump, 0.1);
+}
+
 }  // namespace
 }  // namespace pcavr::haptics
