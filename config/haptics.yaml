@@ -12,7 +12,8 @@ regional:
   target_forbidden: true        # paper 000 (Task II reaches the target area, never enters it)
   max_slide_iterations: 4
   slide_lift_m: 0.0002
-  surface_noise_m: 0.002        # spring to the implicit surface (eq. 18) within 2 mm of the proxy: smooth on noisy faces
+  surface_noise_m: 0.003        # spring to the implicit surface (eq. 18) within 3 mm of the proxy: smooth on noisy faces
+  frame_time_constant_s: 0.3    # a live frame's step of that surface (its noise, ~1.5 mm) fades over 0.3 s
 guidance:
   method: laff                  # laff (paper 000), pff (paper 001 robot-centred), none
   influence_radius_m: 0.05      # R_l (paper 000)

@@ -12,6 +12,7 @@ regional:
   damping_N_s_per_m: 0.1        # B
   velocity_time_constant_s: 0.0 # V_HIP as the papers write it: the one-tick difference
   surface_noise_m: 0.0          # the spring pulls to the god-object proxy only
+  frame_time_constant_s: 0.0
   target_forbidden: true
 guidance:
   method: laff

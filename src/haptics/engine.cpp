@@ -258,6 +258,12 @@ int held_planes(const ConstraintState& st, std::uint64_t cloud_version, const Ve
   return n;
 }
 
+// paper 000 eq. (18): the HIP on the isosurface at rc of the local implicit surface (a HIP above
+// it stays where it is).
+Vec3 eq18_proxy(const LocalSurface& s, const Vec3& hip, double rc) {
+  return hip + std::max(0.0, rc - implicit_value(s, hip)) * s.en;
+}
+
 // The anchor of eq. (17)'s spring. On a face, paper 000 eq. (18)'s proxy: the HIP projected onto
 // the isosurface at rc of the implicit surface at the god-object proxy. That surface is a smooth
 // (Wendland-weighted) mean of ~100 points, so the force does not follow the proxy's hops between
@@ -265,16 +271,34 @@ int held_planes(const ConstraintState& st, std::uint64_t cloud_version, const Ve
 // the Kinect cloud). Where the two anchors part by more than the cloud's noise (an edge, where
 // the implicit surface rounds the face; a concave corner, where it bulges out), the god-object
 // anchor: fully beyond 2 noise_m, blended in between, so that no switch jumps.
-Vec3 spring_anchor(const LocalSurface& s, const Vec3& anchor_god, const Vec3& hip, const Vec3& n_contact, double rc,
-                   double noise_m, Vec3* n) {
+// eq18_offset_m: the carried-over difference of the last frames' eq. (18) proxies (cross-fade).
+Vec3 spring_anchor(const LocalSurface& s, const Vec3& eq18_offset_m, const Vec3& anchor_god, const Vec3& hip,
+                   const Vec3& n_contact, double rc, double noise_m, Vec3* n) {
   *n = n_contact;
   if (!s.valid || !(noise_m > 0)) return anchor_god;
-  const Vec3 eq18 = hip + std::max(0.0, rc - implicit_value(s, hip)) * s.en;
+  const Vec3 eq18 = eq18_proxy(s, hip, rc) + eq18_offset_m;
   const double w = std::clamp(2.0 - (eq18 - anchor_god).norm() / noise_m, 0.0, 1.0);
   if (!(w > 0)) return anchor_god;
   const Vec3 nb = w * s.en + (1 - w) * n_contact;
   if (nb.norm() > 1e-9) *n = nb.normalized();
   return w * eq18 + (1 - w) * anchor_god;
+}
+
+// A live cloud's frames differ by their noise: the implicit surface of one frame lies up to
+// ~1.5 mm from the last's (the Kinect work cell, 1.3 m from the camera), K times that in one tick.
+// At a new frame the difference of the two eq. (18) proxies is carried over and fades with the
+// gain g (regional.frame_time_constant_s): the spring follows the frames' running mean. A real
+// move beyond the noise band is the god-object's (spring_anchor), at once.
+void cross_fade_frames(ConstraintState& st, const LocalSurface& last, std::uint64_t cloud_version, const Vec3& hip, double rc,
+                       double g) {
+  if (!st.surface.valid) {
+    st.eq18_offset_m = Vec3::Zero();
+  } else {
+    if (st.surface_cloud_version != cloud_version && last.valid)
+      st.eq18_offset_m += eq18_proxy(last, hip, rc) - eq18_proxy(st.surface, hip, rc);
+    st.eq18_offset_m *= 1.0 - g;
+  }
+  st.surface_cloud_version = cloud_version;
 }
 
 // Keeps the planes that hold g (the HIP projected onto them): the others would only fill the
@@ -562,7 +586,9 @@ void tick(const ConstraintModel& model, ConstraintState& st, const Vec3& hip_in,
   // point follows the HIP and the cloud, not the god-object's hops: at the god-object proxy the
   // normal (q - ep)/|q - ep| tilted 4 deg per 0.8 mm hop); the next tick's held face.
   const Vec3 q_surface = st.surface.valid ? project_to_isosurface(st.surface, hip, rc) : p;
+  const LocalSurface last_surface = st.surface;
   st.surface = contact ? surface_at(index, forbidden, q_surface, rk) : LocalSurface{};
+  cross_fade_frames(st, last_surface, model.cloud_version(), hip, rc, low_pass_gain(dt, R.frame_time_constant_s));
   st.n_held = contact ? n_planes : 0;
   for (int k = 0; k < st.n_held; ++k) st.held[static_cast<std::size_t>(k)] = planes[k];
   st.held_cloud_version = model.cloud_version();
@@ -587,7 +613,7 @@ void tick(const ConstraintModel& model, ConstraintState& st, const Vec3& hip_in,
   // eq. (17) is anchored on the unlifted plane and a HIP crossing it feels no K * lift step.
   const Vec3 anchor_god = on_lifted_plane ? unlifted(p, hip, n_contact, R.slide_lift_m) : p;
   Vec3 n_force = n_contact;
-  const Vec3 anchor = contact ? spring_anchor(st.surface, anchor_god, hip, n_contact, rc, R.surface_noise_m, &n_force) : p;
+  const Vec3 anchor = contact ? spring_anchor(st.surface, st.eq18_offset_m, anchor_god, hip, n_contact, rc, R.surface_noise_m, &n_force) : p;
   out.f_regional_N =
       contact ? regional_force(anchor, hip, v_hip, n_force, R.stiffness_N_per_m, R.damping_N_s_per_m) : Vec3::Zero();
   out.f_repulsive_N = G.gain_N_m * u_rep;

@@ -81,7 +81,9 @@ struct ConstraintState {
   std::array<ContactPlane, 3> held{};
   int n_held = 0;
   std::uint64_t held_cloud_version = 0;
-  LocalSurface surface;              // implicit surface at proxy_m (eq. 3-7), of that cloud version
+  LocalSurface surface;              // implicit surface at eq. 18's proxy (eq. 3-7), of that cloud version
+  std::uint64_t surface_cloud_version = 0;
+  Vec3 eq18_offset_m = Vec3::Zero();  // the last frames' eq. 18 proxies minus this one's, fading
   DeviceState device;
   std::uint64_t ticks = 0;
   std::uint64_t contact_ticks = 0;

@@ -25,7 +25,9 @@ struct RegionalSettings {
   // The cloud's surface noise: while the god-object's proxy is within this of paper 000 eq. 18's
   // proxy (the HIP on the implicit isosurface), the spring pulls to the latter (smooth on a noisy
   // face); beyond twice this (edges, corners), to the god-object's; 0: always the god-object's.
-  double surface_noise_m = 0.002;
+  double surface_noise_m = 0.003;
+  // A live cloud's new frame moves that implicit surface by its noise; the step fades over this.
+  double frame_time_constant_s = 0.3;
 
   template <class V>
   void visit(V& v) {
@@ -41,6 +43,8 @@ struct RegionalSettings {
     v("slide_lift_m", slide_lift_m, "slide goal lift above the isosurface (m)", config::Range{0.0, 0.005});
     v("surface_noise_m", surface_noise_m, "spring to the implicit isosurface while the proxy is this near it (m)",
       config::Range{0.0, 0.02});
+    v("frame_time_constant_s", frame_time_constant_s, "fade of a new frame's step of the implicit surface (s; 0: none)",
+      config::Range{0.0, 10.0});
   }
 };
 
