@@ -232,9 +232,9 @@ Vec3 unlifted(const Vec3& p, const Vec3& hip, const Vec3& n, double lift_m) {
 // The planes the proxy ended the last tick on that it still touches, re-linearised at p (an
 // exact contact's plane turns about its point as the sphere rolls on it). Holding them makes a
 // still HIP a fixed point of sweep and slide: without them each tick started over from the HIP
-// and the proxy alternated between the planes of two noisy points, 0.2-0.8 mm apart.
-// An implicit plane is re-evaluated from the surface at p (st.surface, computed at the end of
-// the last tick), kept while it still agrees with the held one.
+// and the proxy alternated between the planes of two noisy points, 0.2-0.8 mm apart. An
+// implicit plane is re-evaluated from the last tick's implicit surface (st.surface, queried at
+// eq. 18's proxy, beside p on a face), kept while it still agrees with the held one.
 int held_planes(const ConstraintState& st, std::uint64_t cloud_version, const Vec3& p, double rc, double lift_m, Plane* out) {
   if (st.held_cloud_version != cloud_version) return 0;  // a new frame: its points are others
   int n = 0;
@@ -265,8 +265,8 @@ Vec3 eq18_proxy(const LocalSurface& s, const Vec3& hip, double rc) {
 }
 
 // The anchor of eq. (17)'s spring. On a face, paper 000 eq. (18)'s proxy: the HIP projected onto
-// the isosurface at rc of the implicit surface at the god-object proxy. That surface is a smooth
-// (Wendland-weighted) mean of ~100 points, so the force does not follow the proxy's hops between
+// the isosurface at rc of the local implicit surface (st.surface). That surface is a smooth
+// (Wendland-weighted) mean of ~200 points, so the force does not follow the proxy's hops between
 // single noisy points, whose balls the exact sweep must respect (0.2 N jumps at K = 200 N/m on
 // the Kinect cloud). Where the two anchors part by more than the cloud's noise (an edge, where
 // the implicit surface rounds the face; a concave corner, where it bulges out), the god-object
