@@ -10,6 +10,9 @@ regional:
   clearance_m: 0.001            # RR = R_f (paper 000: "RR is the pre-set value of R_f")
   stiffness_N_per_m: 10.0       # K
   damping_N_s_per_m: 0.1        # B
+  velocity_time_constant_s: 0.0 # V_HIP as the papers write it: the one-tick difference
+  surface_noise_m: 0.0          # the spring pulls to the god-object proxy only
+  frame_time_constant_s: 0.0
   target_forbidden: true
   seen_free_space:
     mode: off                   # the papers constrain the tool by the points alone

@@ -95,7 +95,8 @@ TEST(ProbeCommand, AnOrganisedCaptureForbidsWhatTheCameraDidNotSee) {
   const std::string last = csv.substr(csv.rfind('\n', csv.size() - 2) + 1);
   double v[7];
   ASSERT_EQ(std::sscanf(last.c_str(), "%lf,%lf,%lf,%lf,%lf,%lf,%lf", &v[0], &v[1], &v[2], &v[3], &v[4], &v[5], &v[6]), 7);
-  EXPECT_LT(v[6], 0.8 - 0.0109);  // the proxy's z: in front of the wall by the contact radius
+  EXPECT_LT(v[6], 0.8 - 0.005);  // the proxy's z: in front of the wall, at the hole's rim
+  EXPECT_NE(seen.find("\"max_penetration_m\": 0,"), std::string::npos) << seen;
   const std::size_t at = seen.find("\"max_behind_measured_m\": ");
   ASSERT_NE(at, std::string::npos);
   EXPECT_LE(std::stod(seen.substr(at + 24)), 0.0);
