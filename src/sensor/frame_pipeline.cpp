@@ -48,10 +48,12 @@ void release_arm_outline(cloud::DepthView& v, int px) {
 
 // The seen-free-space view of the frame: the filtered range where the point survived, the raw
 // reading elsewhere, and nothing at the arm's own pixels (the tool is always in its own shadow).
+// A pixel the camera reports beyond its range (the Kinect SDK's "too far", which the synthetic
+// camera knows from its clean render) proves its ray free up to that range.
 cloud::DepthView make_view(const cloud::Intrinsics& K, const Iso3& T_base_cam, std::vector<float> raw_range,
-                           const cloud::OrganizedCloud& passed, const cloud::OrganizedCloud& filtered, const cloud::PointCloud& cloud,
+                           const cloud::OrganizedCloud& filtered, const cloud::PointCloud& cloud,
                            const std::vector<std::size_t>& pix_kept, const std::vector<std::size_t>& pix_arm,
-                           const std::vector<cloud::Primitive>& arm) {
+                           const std::vector<cloud::Primitive>& arm, const cloud::DepthImage& clean, double max_range_z_m) {
   cloud::DepthView v;
   v.K = K;
   v.T_cloud_cam = T_base_cam;
@@ -65,20 +67,27 @@ cloud::DepthView make_view(const cloud::Intrinsics& K, const Iso3& T_base_cam, s
     v.in_cloud[i] = 1;
   }
   for (std::size_t i : pix_arm) v.range_m[i] = cloud::DepthView::kUnconstrained;
-  release_arm_outline(v, kArmOutline_px);
-  // Readings the median removed near the arm (flying pixels at its outline); the pass-through
-  // removed only readings outside the workspace, where the arm never is.
-  for (std::size_t i = 0; i < v.range_m.size(); ++i) {
-    if (v.in_cloud[i] || !passed.is_valid(i) || !std::isfinite(v.range_m[i])) continue;
+  const auto ray = [&](std::size_t i) {
     const int u = static_cast<int>(i % static_cast<std::size_t>(K.width)), row = static_cast<int>(i / static_cast<std::size_t>(K.width));
-    const Eigen::Vector3d ray((u - K.cx_px) / K.fx_px, (row - K.cy_px) / K.fy_px, 1.0);
-    const Eigen::Vector3d p_base = T_base_cam * (static_cast<double>(v.range_m[i]) * ray.normalized());
-    for (const auto& prim : arm)
-      if (cloud::inside(prim, p_base)) {
-        v.range_m[i] = cloud::DepthView::kUnconstrained;
-        break;
-      }
+    return Eigen::Vector3d((u - K.cx_px) / K.fx_px, (row - K.cy_px) / K.fy_px, 1.0);
+  };
+  // Readings the filters removed (the arm's links above the workspace box, flying pixels at its
+  // outline) that lie on the arm impose nothing either.
+  cloud::PointCloud removed;
+  std::vector<std::size_t> removed_pix;
+  for (std::size_t i = 0; i < v.range_m.size(); ++i) {
+    if (v.in_cloud[i] || !(v.range_m[i] > 0) || !std::isfinite(v.range_m[i])) continue;
+    removed.p_m.push_back((T_base_cam * (static_cast<double>(v.range_m[i]) * ray(i).normalized())).cast<float>());
+    removed_pix.push_back(i);
   }
+  std::vector<bool> keep;
+  if (!arm.empty()) cloud::self_filter_model(removed, arm, &keep);
+  for (std::size_t k = 0; k < keep.size(); ++k)
+    if (!keep[k]) v.range_m[removed_pix[k]] = cloud::DepthView::kUnconstrained;
+  release_arm_outline(v, kArmOutline_px);
+  for (std::size_t i = 0; i < v.range_m.size(); ++i)
+    if (v.range_m[i] == cloud::DepthView::kHole && (!(clean.z_m[i] > 0) || clean.z_m[i] > max_range_z_m))
+      v.range_m[i] = static_cast<float>(max_range_z_m * ray(i).norm());
   return v;
 }
 
@@ -270,8 +279,9 @@ void FramePipeline::process(sim::World& world, Rng& rng, FrameResult& out) {
   }
   cloud::keep_points(out.cloud, keep);
   out.cloud_pixel.assign(pix_kept.begin(), pix_kept.end());
-  out.view = make_view(out.K, out.T_base_cam_est, std::move(raw_range), org, filt, out.cloud, pix_kept, pix_arm,
-                       s_.self_filter == "none" ? std::vector<cloud::Primitive>{} : arm_primitives(m, d, is_arm, s_.self_filter_margin_m));
+  out.view = make_view(out.K, out.T_base_cam_est, std::move(raw_range), filt, out.cloud, pix_kept, pix_arm,
+                       s_.self_filter == "none" ? std::vector<cloud::Primitive>{} : arm_primitives(m, d, is_arm, s_.self_filter_margin_m),
+                       out.clean.depth, s_.kinect.noise.max_range_m);
   out.times.self_filter = seconds_since(t0);
 
   // Clusters: centroids in the base frame (eq. 14) from the final cloud, names from the truth.

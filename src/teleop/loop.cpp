@@ -113,6 +113,7 @@ RunResult finish_run(const LoopModel& m, LoopState& s, double wall_s) {
   r.trajectory = std::move(s.recording.trajectory);
   r.goal_m = s.task->goal_m();
   r.start_m = m.start_m;
+  r.view = s.sensing.cloud.view;
   return r;
 }
 

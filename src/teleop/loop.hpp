@@ -80,6 +80,7 @@ struct RunResult {
   std::vector<sim::CollisionEvent> events;
   Vec3 goal_m = Vec3::Zero();      // the point to reach (base frame)
   Vec3 start_m = Vec3::Zero();
+  cloud::DepthView view;           // the last camera frame's seen-free view (kinect source; else empty)
 };
 
 // The run's result from the state after the last step (closes the video).

@@ -1,5 +1,9 @@
 #include "teleop/outputs.hpp"
 
+#include <cmath>
+
+#include "cloud/image_io.hpp"
+
 #include <cstdio>
 #include <cstdlib>
 #include <sstream>
@@ -162,11 +166,44 @@ std::string summary_paragraph(const Scenario& sc, const RunResult& r) {
   return o.str();
 }
 
+// The camera's last seen-free view for scripts/plot_seen_free.py: seen_free_range.png (16-bit
+// range along each pixel's ray, 5000 per m, 0 where none), seen_free_class.png (per pixel + 1:
+// 0 a measured surface, 1 a ray without a reading (unseen), 2 imposing nothing: the arm, the
+// target) and seen_free_view.json (intrinsics, camera pose in the base frame).
+void write_seen_free_view(const std::filesystem::path& dir, const cloud::DepthView& v) {
+  cloud::DepthImage range;
+  cloud::LabelImage cls;
+  range.width = cls.width = v.K.width;
+  range.height = cls.height = v.K.height;
+  range.z_m.resize(v.range_m.size());
+  cls.id.resize(v.range_m.size());
+  for (std::size_t i = 0; i < v.range_m.size(); ++i) {
+    const float r = v.range_m[i];
+    const bool none = !std::isfinite(r);
+    range.z_m[i] = none ? 0.0f : r;
+    cls.id[i] = none ? 2 : r == cloud::DepthView::kHole ? 1 : 0;
+  }
+  cloud::write_depth_png((dir / "seen_free_range.png").string(), range);
+  cloud::write_label_png((dir / "seen_free_class.png").string(), cls);
+  Json j = Json::object();
+  j["width"] = v.K.width;
+  j["height"] = v.K.height;
+  j["fx_px"] = v.K.fx_px;
+  j["fy_px"] = v.K.fy_px;
+  j["cx_px"] = v.K.cx_px;
+  j["cy_px"] = v.K.cy_px;
+  Json::Array rows;
+  for (int r = 0; r < 4; ++r) rows.push_back(Json(Json::Array{v.T_cloud_cam(r, 0), v.T_cloud_cam(r, 1), v.T_cloud_cam(r, 2), v.T_cloud_cam(r, 3)}));
+  j["T_base_cam"] = Json(rows);
+  write_file_atomic(dir / "seen_free_view.json", j.dump() + "\n");
+}
+
 std::vector<std::filesystem::path> write_run_outputs(const std::filesystem::path& dir, const Scenario& sc,
                                                      const RunResult& r, bool plots) {
   make_output_dir(dir);
   write_file_atomic(dir / "trajectory.csv", trajectory_csv(r));
   write_file_atomic(dir / "metrics.json", metrics_json(sc, r).dump());
+  if (!r.view.empty()) write_seen_free_view(dir, r.view);
   std::vector<std::filesystem::path> written;
   if (!plots) return written;
   const auto script = source_root() / "scripts" / "plot_run.py";
@@ -176,7 +213,12 @@ std::vector<std::filesystem::path> write_run_outputs(const std::filesystem::path
                  script.c_str());
     return written;
   }
-  for (const char* f : {"routes.png", "forces.png"})
+  if (!r.view.empty()) {
+    const auto seen = source_root() / "scripts" / "plot_seen_free.py";
+    const std::string seen_cmd = "/usr/bin/python3 '" + seen.string() + "' '" + dir.string() + "' >/dev/null 2>&1";
+    if (std::system(seen_cmd.c_str()) != 0) std::fprintf(stderr, "pcavr run: warning: %s failed\n", seen.c_str());
+  }
+  for (const char* f : {"routes.png", "forces.png", "seen_free.png"})
     if (std::filesystem::exists(dir / f)) written.push_back(dir / f);
   return written;
 }
