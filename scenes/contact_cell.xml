@@ -20,13 +20,22 @@
   Frames and units: SI; robot base frame = MuJoCo world frame. The plate's top face is at
   z = 0.070 m when q = 0, under the work cell's start site S (0.15, -0.35, 0.10): with the probe
   pointing down at S the tip is 20 mm above the plate.
+
+  Camera (cloud.source: kinect): the work cell's Kinect `kinect`, ArUco plate `marker` (site
+  `marker_centre`), floor and lights, exactly as in scenes/workcell.xml, so the synthetic Kinect
+  pipeline (config/sensor/kinect_v1.yaml) registers the camera and sees the plate as it sees the
+  work cell's targets. The plate is yellow, the target hue class: its cluster is the press task's
+  target, which the constraints leave unforbidden (teleop/task.hpp). The grey support column is
+  seen and forbidden like the table; it lies under the plate.
 -->
 <mujoco model="pcavr_contact_cell">
-  <compiler angle="radian" autolimits="true"/>
+  <compiler angle="radian" autolimits="true" texturedir="textures"/>
   <option timestep="0.001" integrator="Euler"/>
   <size njmax="500" nconmax="100"/>
   <visual>
     <global offwidth="640" offheight="480"/>
+    <map znear="0.01" zfar="20"/>
+    <quality shadowsize="2048" offsamples="0"/>
   </visual>
 
   <default>
@@ -40,13 +49,19 @@
     <material name="mount" rgba="0.25 0.25 0.28 1"/>
     <material name="plate" rgba="0.95 0.85 0.05 1"/>
     <material name="frame" rgba="0.4 0.4 0.45 1"/>
+    <!-- The work cell's marker, floor and white plate (scenes/workcell.xml), for the Kinect. -->
+    <texture name="aruco" type="2d" file="aruco_4x4_50_id0.png"/>
+    <material name="aruco" texture="aruco" texrepeat="1 1"/>
+    <texture name="floor" type="2d" builtin="checker" rgb1="0.35 0.35 0.38" rgb2="0.30 0.30 0.33" width="256" height="256"/>
+    <material name="floor" texture="floor" texrepeat="8 8"/>
+    <material name="white" rgba="1 1 1 1"/>
   </asset>
 
   <include file="../models/lwa4d.xml"/>
   <include file="common/arm_io.xml"/>
 
   <worldbody>
-    <light name="ceiling" pos="0 -0.3 2.5" dir="0 0 -1" directional="true" diffuse="0.7 0.7 0.7"/>
+    <light name="ceiling" pos="0 -0.3 2.5" dir="0 0 -1" directional="true" diffuse="0.7 0.7 0.7" specular="0.1 0.1 0.1"/>
     <body name="table" pos="-0.1 -0.2 -0.125">
       <geom name="table_top" class="env" type="box" size="0.55 0.55 0.025" material="table"/>
     </body>
@@ -66,6 +81,19 @@
             solref="0.002 1" solimp="0.99 0.999 0.0002"/>
     </body>
     <site name="S" pos="0.15 -0.35 0.10" size="0.01" rgba="0 1 1 0.5" group="4"/>
+
+    <!-- The work cell's synthetic Kinect set-up, exactly as in scenes/workcell.xml (declared
+         last so that the bodies and geoms above keep their ids): the fill light and the floor
+         make the render look like the work cell's, the ArUco plate registers the camera
+         (paper 000 eq. 1), and the camera sees the plate from the front-left. -->
+    <light name="fill" pos="0 -2 1.5" dir="0 1 -0.6" directional="true" diffuse="0.3 0.3 0.3" castshadow="false"/>
+    <geom name="floor" class="env" type="plane" pos="0 0 -0.85" size="3 3 0.1" material="floor"/>
+    <body name="marker" pos="-0.57 -0.67 -0.099">
+      <geom name="marker_plate" class="env" type="box" size="0.07 0.07 0.001" material="white"/>
+      <geom name="marker_face" type="plane" pos="0 0 0.00105" size="0.07 0.07 0.01" material="aruco" contype="0" conaffinity="0"/>
+      <site name="marker_centre" pos="0 0 0.001" size="0.005" group="4"/>
+    </body>
+    <camera name="kinect" pos="-0.05 -1.55 0.62" xyaxes="0.9992 0.0400 0 -0.0203 0.5087 0.8607" fovy="45"/>
   </worldbody>
 
   <keyframe>
