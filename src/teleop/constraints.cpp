@@ -4,8 +4,10 @@ namespace pcavr::teleop {
 
 ConstraintsModel make_constraints_model(const Scenario& sc) { return ConstraintsModel{sc.environment == Environment::kII}; }
 
-ConstraintsState make_constraints_state(const Scenario& sc, const SceneCloud& cloud) {
-  ConstraintsState s{haptics::ConstraintModel(sc.haptics, sc.file), {}};
+ConstraintsState make_constraints_state(const Scenario& sc, const SceneCloud& cloud, bool target_forbidden) {
+  haptics::HapticsSettings h = sc.haptics;
+  h.regional.target_forbidden = h.regional.target_forbidden && target_forbidden;
+  ConstraintsState s{haptics::ConstraintModel(h, sc.file), {}};
   update_constraints(s, cloud);
   return s;
 }

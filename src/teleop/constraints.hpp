@@ -18,8 +18,10 @@ struct ConstraintsState {
 };
 
 ConstraintsModel make_constraints_model(const Scenario& sc);
-// The engine with the scenario's settings, indexed on `cloud`.
-ConstraintsState make_constraints_state(const Scenario& sc, const SceneCloud& cloud);
+// The engine with the scenario's settings, indexed on `cloud`. `target_forbidden` is the task's
+// (Task::target_forbidden()): false leaves the target cluster unforbidden whatever
+// regional.target_forbidden says (a press task's plate on a camera's cloud).
+ConstraintsState make_constraints_state(const Scenario& sc, const SceneCloud& cloud, bool target_forbidden);
 
 // One tick at the HIP (base frame).
 haptics::TickOutput constraints_step(const ConstraintsModel& model, ConstraintsState& state, const Vec3& hip_base_m);

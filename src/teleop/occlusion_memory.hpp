@@ -4,8 +4,11 @@
 // vanish from the cloud just when the tool is near it. The camera and the world are static
 // except for the arm: a pixel the arm covers now keeps what the camera last saw there (its
 // point, labelled kLabelNone: forbidden, no guidance cluster, since cluster labels change from
-// frame to frame; and its range for the seen free space). Applied in delivery order, so the
-// result does not depend on the camera workers' timing.
+// frame to frame; and its range for the seen free space). A point of the target cluster keeps
+// being the target's, under the frame's target label, so that it is forbidden exactly when the
+// target is: a press task's plate, which the tool covers as it presses, stays unforbidden (a
+// frame without a target cluster gets one for them). Applied in delivery order, so the result
+// does not depend on the camera workers' timing.
 #include <cstdint>
 #include <vector>
 
@@ -23,6 +26,7 @@ class OcclusionMemory {
  private:
   std::vector<Eigen::Vector3f> p_m_;  // per pixel: the last point seen there (NaN: none)
   std::vector<float> range_m_;        // per pixel: the last range seen there (+inf: never seen)
+  std::vector<std::uint8_t> target_;  // per pixel: the last point seen there was the target's
   std::size_t restored_ = 0;
 };
 

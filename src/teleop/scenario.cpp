@@ -70,8 +70,6 @@ Scenario load_scenario(const std::string& path, const std::vector<std::string>& 
     node.at("operator").fail("a replay operator needs path_file");
   if (sc.operator_.kind == OperatorKind::kScripted && sc.operator_.path_file.empty() && sc.operator_.waypoints_m.size() < 1)
     node.at("operator").fail("a scripted operator needs waypoints_m or path_file");
-  if (sc.cloud.source == CloudSource::kKinect && sc.task.kind == TaskKind::kPress)
-    throw InputError(path + ": cloud.source: kinect is not supported for press tasks (the plate would be forbidden); use scene");
   return sc;
 }
 

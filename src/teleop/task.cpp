@@ -24,6 +24,11 @@ void Task::observe(double t_s, const Vec3& ree_base_m, const Vec3& proxy_base_m,
   proxy_.update(t_s, (proxy_base_m - goal_m_).norm());
 }
 
+std::vector<std::string> Task::unforbidden_bodies() const {
+  if (target_forbidden()) return {};
+  return {target_};
+}
+
 Vec3 goal_point(const sim::World& world, const std::string& target_body, double tool_radius_m, const std::string& where) {
   const mjModel* m = world.model();
   const mjData* d = world.data();
@@ -72,10 +77,9 @@ class PressTask : public Task {
  public:
   PressTask(const Vec3& goal_m, const Scenario& sc, sim::World& world, double device_peak_force_N)
       : Task(goal_m, sc.task),
-        target_(sc.task.target),
         contact_(world, sc.press, device_peak_force_N, static_cast<std::uint64_t>(sc.seed), world.timestep_s()) {}
 
-  std::vector<std::string> unforbidden_bodies() const override { return {target_}; }
+  bool target_forbidden() const override { return false; }  // the tool presses it
 
   bool render_contact(sim::World& world, const Vec3& hip_base_m, haptics::TickOutput& out) override {
     const PressTick pt = contact_.step(world, hip_base_m);
@@ -99,7 +103,6 @@ class PressTask : public Task {
   double slave_distance_m(const Vec3&, bool rendering) const override { return rendering ? 0.0 : 1e9; }
 
  private:
-  std::string target_;
   PressContact contact_;
   double error_sq_N2_ = 0;
   long rendered_ticks_ = 0;

@@ -29,8 +29,14 @@ class Task {
 
   // The point the operator aims at (base frame, m).
   const Vec3& goal_m() const { return goal_m_; }
-  // Bodies whose points are no forbidden region (left out of the scene cloud).
-  virtual std::vector<std::string> unforbidden_bodies() const { return {}; }
+  // Whether the target's points are a forbidden region (by default they are, paper 000's
+  // targets); the press task's plate is not, since the tool must touch it. This is the one rule
+  // both cloud sources follow: the scene source leaves the body out (unforbidden_bodies()), the
+  // camera's target cluster is left unforbidden by the constraints stage.
+  virtual bool target_forbidden() const { return true; }
+  // Bodies whose points are no forbidden region (left out of the scene cloud): the target when
+  // it is not forbidden.
+  std::vector<std::string> unforbidden_bodies() const;
 
   // After World::begin_step(), with this tick's HIP: a task that renders a contact replaces the
   // constraints' forces in `out` with it and returns true while it does (by default: none).
@@ -46,12 +52,14 @@ class Task {
   virtual void finish(RunMetrics&) const {}
 
  protected:
-  Task(const Vec3& goal_m, const TaskSettings& s) : goal_m_(goal_m), slave_{s.tolerance_m, s.dwell_s}, proxy_{s.tolerance_m, s.dwell_s} {}
+  Task(const Vec3& goal_m, const TaskSettings& s)
+      : goal_m_(goal_m), target_(s.target), slave_{s.tolerance_m, s.dwell_s}, proxy_{s.tolerance_m, s.dwell_s} {}
   // Distance of the slave tool from success (m).
   virtual double slave_distance_m(const Vec3& ree_base_m, bool rendering) const = 0;
 
  private:
   Vec3 goal_m_;
+  std::string target_;  // the target body
   DwellDetector slave_, proxy_;
 };
 

@@ -17,7 +17,7 @@ TEST(ConstraintsStep, EnvironmentIPassesTheHipThrough) {
   Scenario sc = load_scenario("config/scenarios/paper000_T1_env1.yaml");
   const ConstraintsModel model = make_constraints_model(sc);
   EXPECT_FALSE(model.enabled);
-  ConstraintsState s = make_constraints_state(sc, plane_cloud());
+  ConstraintsState s = make_constraints_state(sc, plane_cloud(), true);
   const haptics::TickOutput out = constraints_step(model, s, Vec3(0, 0, -0.05));
   EXPECT_EQ(out.proxy_m, Vec3(0, 0, -0.05));
   EXPECT_EQ(out.f_device_N, Vec3::Zero());
@@ -26,7 +26,7 @@ TEST(ConstraintsStep, EnvironmentIPassesTheHipThrough) {
 TEST(ConstraintsStep, AHipPressedIntoThePlaneLeavesTheProxyOnItAndPushesBack) {
   Scenario sc = load_scenario("config/scenarios/paper000_T1_env2.yaml", {"constraints.method=none"});
   const ConstraintsModel model = make_constraints_model(sc);
-  ConstraintsState s = make_constraints_state(sc, plane_cloud());
+  ConstraintsState s = make_constraints_state(sc, plane_cloud(), true);
   const auto& R = sc.haptics.regional;
   haptics::TickOutput out;
   for (int k = 0; k <= 400; ++k) out = constraints_step(model, s, Vec3(0, 0, std::max(-0.002, 0.03 - 0.0001 * k)));
@@ -43,7 +43,7 @@ TEST(ConstraintsStep, AHipPressedIntoThePlaneLeavesTheProxyOnItAndPushesBack) {
 TEST(ConstraintsStep, ANewCloudIsWhatTheNextTickSees) {
   Scenario sc = load_scenario("config/scenarios/paper000_T1_env2.yaml", {"constraints.method=none"});
   const ConstraintsModel model = make_constraints_model(sc);
-  ConstraintsState s = make_constraints_state(sc, SceneCloud{});
+  ConstraintsState s = make_constraints_state(sc, SceneCloud{}, true);
   EXPECT_FALSE(constraints_step(model, s, Vec3(0, 0, 0.005)).in_contact);  // nothing there yet
   update_constraints(s, plane_cloud());
   const haptics::TickOutput out = constraints_step(model, s, Vec3(0, 0, 0.005));

@@ -52,5 +52,38 @@ TEST(OcclusionMemory, APixelTheArmCoversKeepsTheLastPointAndRangeSeenThere) {
   EXPECT_EQ(third.view.range_m[2], 0.8f);
 }
 
+// The frame() pixels as one cluster, label 3, the target.
+SceneCloud target_frame(const std::vector<int>& arm, float z) {
+  SceneCloud f = frame(arm, z);
+  cloud::Cluster cl;
+  cl.label = 3;
+  cl.is_target = true;
+  cl.points = f.cloud.size();
+  f.clusters.push_back(cl);
+  return f;
+}
+
+TEST(OcclusionMemory, ATargetPointTheArmCoversStaysTheTargetsSoItIsForbiddenOnlyWhenTheTargetIs) {
+  OcclusionMemory memory;
+  SceneCloud first = target_frame({}, 1.0f);
+  memory.apply(first, pixels_of(first));
+  SceneCloud second = target_frame({1}, 0.9f);  // the tool covers pixel 1 of the target
+  memory.apply(second, pixels_of(second));
+  ASSERT_EQ(memory.restored_points(), 1u);
+  EXPECT_EQ(second.cloud.label.back(), 3);  // the frame's target label, not kLabelNone
+  EXPECT_EQ(second.view.label[1], 3);
+  ASSERT_EQ(second.clusters.size(), 1u);
+  // The arm hides all of the target: the frame gets a target cluster for the remembered points.
+  SceneCloud third = frame({0, 1, 2, 3}, 0.8f);
+  memory.apply(third, pixels_of(third));
+  EXPECT_EQ(memory.restored_points(), 4u);
+  ASSERT_EQ(third.clusters.size(), 1u);
+  EXPECT_TRUE(third.clusters[0].is_target);
+  EXPECT_EQ(third.clusters[0].points, 4u);
+  EXPECT_EQ(third.clusters[0].label, 1);
+  for (auto l : third.cloud.label) EXPECT_EQ(l, 1);
+  EXPECT_NEAR(third.clusters[0].centroid_m.x(), 1.5, 1e-9);  // of the remembered points, x = 0 .. 3
+}
+
 }  // namespace
 }  // namespace pcavr::teleop
