@@ -34,18 +34,13 @@ set_tests_properties(study.quick.run PROPERTIES FIXTURES_SETUP study_quick FIXTU
 set_tests_properties(study.quick.check PROPERTIES FIXTURES_REQUIRED study_quick)
 
 # Golden outputs: the SHA-256 of every shipped scenario's trajectory.csv and metrics.json, on
-# both cloud sources (press tasks run on the scene cloud only), and of the quick study's
-# summary.csv. A refactor leaves them as they are (tests/teleop/golden/check_outputs.sh says how
-# a change that moves results updates them).
+# both cloud sources (the Kinect's static capture), and of the quick study's summary.csv. A
+# refactor leaves them as they are (tests/teleop/golden/check_outputs.sh says how a change that
+# moves results updates them).
 set(pcavr_golden ${PROJECT_SOURCE_DIR}/tests/teleop/golden/check_outputs.sh)
 foreach(f IN LISTS pcavr_scenarios)
   get_filename_component(name ${f} NAME_WE)
-  file(READ ${f} text)
-  set(sources scene)
-  if(NOT text MATCHES "kind: press")
-    list(APPEND sources kinect)
-  endif()
-  foreach(source IN LISTS sources)
+  foreach(source IN ITEMS scene kinect)
     add_test(NAME golden.${name}.${source}
              COMMAND bash ${pcavr_golden} run $<TARGET_FILE:pcavr> ${f} ${source} ${CMAKE_BINARY_DIR}/golden
              WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
