@@ -1,6 +1,7 @@
 # Paper 001's contact task: the simulated operator presses the mass-damper-spring plate of
-# scenes/contact_cell.xml. The plate's points are not a forbidden region; on contact the loop
-# switches from the virtual fixtures to the contact rendered from affRLS's estimate
+# scenes/contact_cell.xml. The plate is not a forbidden region on either cloud source (the scene
+# source leaves it out; on the Kinect it is the target cluster, left unforbidden); on contact the
+# loop switches from the virtual fixtures to the contact rendered from affRLS's estimate
 # (m b k identified at 1 kHz from the noisy wrist F/T force and the encoders).
 scene: scenes/contact_cell.xml
 arm: config/arm_fast.yaml
