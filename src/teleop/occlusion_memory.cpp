@@ -44,10 +44,10 @@ void OcclusionMemory::apply(SceneCloud& f, const std::vector<std::uint32_t>& pix
   std::int32_t target = target_label(f.clusters);
   // The frame's own points by pixel, before anything is added.
   std::vector<Eigen::Vector3f> seen(N, Eigen::Vector3f::Constant(NAN));
-  std::vector<std::uint8_t> seen_target(N, 0);
+  std::vector<std::int32_t> seen_label(N, cloud::kLabelNone);
   for (std::size_t k = 0; k < pixel.size() && k < c.size(); ++k) {
     seen[pixel[k]] = c.p_m[k];
-    seen_target[pixel[k]] = target != kNoTarget && c.has_labels() && c.label[k] == target;
+    if (c.has_labels()) seen_label[pixel[k]] = c.label[k];
   }
   Vec3 target_sum = Vec3::Zero();  // of the restored target points, for a cluster made here
   std::size_t target_n = 0;
@@ -56,7 +56,10 @@ void OcclusionMemory::apply(SceneCloud& f, const std::vector<std::uint32_t>& pix
     if (v.range_m[i] != cloud::DepthView::kUnconstrained) {
       range_m_[i] = v.range_m[i];
       p_m_[i] = seen[i];
-      target_[i] = seen_target[i];
+      // A target pixel seen without a class since stays the target's: the arm's outline passing
+      // over it is filled from the far side (the target's depth) with the arm's grey colour.
+      const bool is_target = target != kNoTarget && seen_label[i] == target;
+      target_[i] = is_target || (target_[i] && seen_label[i] == cloud::kLabelNone);
       continue;
     }
     if (range_m_[i] == cloud::DepthView::kUnconstrained) continue;  // never seen without the arm

@@ -7,8 +7,11 @@
 // frame to frame; and its range for the seen free space). A point of the target cluster keeps
 // being the target's, under the frame's target label, so that it is forbidden exactly when the
 // target is: a press task's plate, which the tool covers as it presses, stays unforbidden (a
-// frame without a target cluster gets one for them). Applied in delivery order, so the result
-// does not depend on the camera workers' timing.
+// frame without a target cluster gets one for them). A target pixel later read without a class
+// stays the target's too: that is the arm's outline passing over it (the hole filling gives its
+// dropout the far side's depth, the target's, under the arm's grey colour), which would
+// otherwise leave a trail of forbidden points on an unforbidden plate. Applied in delivery
+// order, so the result does not depend on the camera workers' timing.
 #include <cstdint>
 #include <vector>
 

@@ -73,6 +73,15 @@ TEST(OcclusionMemory, ATargetPointTheArmCoversStaysTheTargetsSoItIsForbiddenOnly
   EXPECT_EQ(second.cloud.label.back(), 3);  // the frame's target label, not kLabelNone
   EXPECT_EQ(second.view.label[1], 3);
   ASSERT_EQ(second.clusters.size(), 1u);
+  // The arm's outline passes over pixel 2: a reading with no class (the far side's depth, the
+  // arm's colour); once the arm covers it, it is restored as the target's still.
+  SceneCloud outline = target_frame({}, 1.0f);
+  outline.cloud.label[2] = cloud::kLabelNone;
+  memory.apply(outline, pixels_of(outline));
+  SceneCloud covered = target_frame({2}, 1.0f);
+  memory.apply(covered, pixels_of(covered));
+  ASSERT_EQ(memory.restored_points(), 1u);
+  EXPECT_EQ(covered.cloud.label.back(), 3);
   // The arm hides all of the target: the frame gets a target cluster for the remembered points.
   SceneCloud third = frame({0, 1, 2, 3}, 0.8f);
   memory.apply(third, pixels_of(third));
