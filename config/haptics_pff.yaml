@@ -15,7 +15,7 @@ regional:
   surface_noise_m: 0.003        # spring to the implicit surface (eq. 18) within 3 mm of the proxy: smooth on noisy faces
   frame_time_constant_s: 0.3    # a live frame's step of that surface (its noise, ~1.5 mm) fades over 0.3 s
   seen_free_space:              # keep the tool in space the camera saw to be free (docs/constraints.md)
-    mode: depth_map             # off, depth_map, support (a seen object fills its column to the table), both
+    mode: both                  # off, depth_map, support (a seen object fills its column to the table), both
     holes_forbidden: true       # a ray without a reading is unseen (small holes are filled first)
     outside_frustum_forbidden: false
     max_range_m: 0.0            # 0: no range limit along the rays

@@ -86,6 +86,9 @@ int run_probe(const std::vector<std::string>& argv) {
   std::string no_view = "the cloud is not organised (HEIGHT 1)";
   std::optional<cloud::DepthView> view;
   if (grid.width > 0) view = cloud::view_from_organized(grid.width, grid.height, grid.p_m, grid.label, grid.T_cloud_sensor, &no_view);
+  // An organised capture whose sensor is at the origin is in the camera's own frame (z forward,
+  // no "down" for the support columns).
+  if (view && grid.T_cloud_sensor.isApprox(Eigen::Isometry3d::Identity())) cloud.frame = "camera";
   // Its small holes are filled first, from their farther side, as the camera pipeline does.
   const std::size_t filled = view ? cloud::fill_view_holes(*view, cloud, cloud::HoleFillSettings{}) : 0;
   const auto b0 = std::chrono::steady_clock::now();

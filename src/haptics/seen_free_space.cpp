@@ -103,8 +103,10 @@ void SeenFreeSpace::build(const SeenFreeSpaceSettings& s, const cloud::DepthView
     frustum_n_ = {Vec3(1, 0, -xl).normalized(), Vec3(-1, 0, xr).normalized(), Vec3(0, 1, -yt).normalized(),
                   Vec3(0, -1, yb).normalized()};
   }
+  // The support assumption is about what a camera saw, in a z-up (robot base) frame: a scene
+  // cloud samples every face exactly and has nothing unseen.
   support_active_ = false;
-  if (!want_support) return;
+  if (!want_support || !view || view->empty() || cloud.frame != "base") return;
   cell_m_ = s.support_cell_m;
   Eigen::Vector2d lo(1e300, 1e300), hi(-1e300, -1e300);
   const bool labelled = cloud.has_labels();

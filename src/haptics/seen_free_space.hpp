@@ -45,8 +45,9 @@ struct UnseenHit {
 class SeenFreeSpace {
  public:
   // Per frame. `forbidden_label(label)`: pixels and points of that label are a forbidden region
-  // (others, e.g. the target, impose nothing). `view` may be null or empty: then only the support
-  // columns (from `cloud`, which must be in a z-up frame) apply, if the mode has them.
+  // (others, e.g. the target, impose nothing). Without a view (null or empty: no camera) nothing
+  // applies; the support columns come from `cloud`'s object points and need it in the robot base
+  // frame (z up), as a camera's registered cloud is.
   void build(const SeenFreeSpaceSettings& s, const cloud::DepthView* view, const cloud::PointCloud& cloud,
              const std::function<bool(std::int32_t)>& forbidden_label);
   bool active() const { return depth_active_ || support_active_; }

@@ -21,7 +21,7 @@ inline constexpr config::EnumNames<SeenFreeMode, 4> kSeenFreeModeNames{{{SeenFre
 constexpr const auto& enum_names(SeenFreeMode) { return kSeenFreeModeNames; }
 
 struct SeenFreeSpaceSettings {
-  SeenFreeMode mode = SeenFreeMode::kDepthMap;
+  SeenFreeMode mode = SeenFreeMode::kBoth;
   bool holes_forbidden = true;             // a pixel without a reading: its whole ray is unseen
   bool outside_frustum_forbidden = false;  // the tool stays inside the camera's view
   double max_range_m = 0.0;                // beyond this range along any ray is unseen (0: no limit)

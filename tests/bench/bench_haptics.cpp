@@ -155,7 +155,7 @@ void BM_HapticTick(benchmark::State& state, std::string backend) {
     state.counters["tick_p99_us"] = us[std::min(us.size() - 1, us.size() * 99 / 100)];
   }
   state.counters["contact_frac"] = ticks > 0 ? double(contacts) / ticks : 0;
-  state.counters["seen_free_space"] = model.unseen().uses_depth_map();
+  state.counters["seen_free_space"] = model.unseen().uses_depth_map() + 2 * model.unseen().uses_support();  // 1 depth map, 2 support
   state.counters["pred_per_tick"] = ticks > 0 ? double(predictions) / ticks : 0;
   state.counters["repel_frac"] = ticks > 0 ? double(repelled) / ticks : 0;
   state.counters["path_within_Rl"] = double(near) / double(path.size());
@@ -310,7 +310,10 @@ void BM_HapticTickPath(benchmark::State& state, std::string backend, std::string
     }
     return;
   }
-  haptics::ConstraintModel model(settings_for(backend));
+  // The points alone, or the seen free space as shipped (depth map + support columns).
+  haptics::HapticsSettings settings = settings_for(backend);
+  if (!seen_free) settings.regional.seen_free_space.mode = haptics::SeenFreeMode::kOff;
+  haptics::ConstraintModel model(settings);
   model.set_target_labels(c.target_labels);
   model.update_cloud(c.cloud, c.clusters, seen_free && !c.view.empty() ? &c.view : nullptr);
   const HipPath path = cloud_key == "kinect_workcell" ? workcell_path(path_name) : kinect_like_path(path_name);
@@ -354,7 +357,7 @@ void BM_HapticTickPath(benchmark::State& state, std::string backend, std::string
     state.counters["tick_p99_us"] = us[std::min(us.size() - 1, us.size() * 99 / 100)];
   }
   state.counters["contact_frac"] = ticks > 0 ? double(contacts) / ticks : 0;
-  state.counters["seen_free_space"] = model.unseen().uses_depth_map();
+  state.counters["seen_free_space"] = model.unseen().uses_depth_map() + 2 * model.unseen().uses_support();  // 1 depth map, 2 support
   state.counters["max_hip_proxy_m"] = max_gap;
   state.counters["mean_hip_proxy_m"] = ticks > 0 ? sum_gap / ticks : 0;
   state.counters["mean_xy_lag_m"] = ticks > 0 ? sum_xy / ticks : 0;

@@ -256,6 +256,15 @@ TEST(SeenFreeSpace, StartsThatAreCloudPointsAreLeftToThePointConstraint) {
   EXPECT_GE(worst_clearance, kRc - 1e-5);
 }
 
+TEST(SeenFreeSpace, SupportColumnsNeedACamerasCloudInTheBaseFrame) {
+  cloud::PointCloud c;
+  c.p_m.emplace_back(0.f, 0.f, 0.1f);
+  c.label.push_back(1);
+  ConstraintModel no_camera(settings(SeenFreeMode::kSupport));
+  no_camera.update_cloud(c);
+  EXPECT_FALSE(no_camera.unseen().active());
+}
+
 TEST(SeenFreeSpace, SupportColumnsCloseTheSpaceUnderASeenPoint) {
   // A z-up cloud: one floating patch of object points at z = 0.1 over the origin; its columns go down.
   cloud::PointCloud c;
@@ -264,8 +273,14 @@ TEST(SeenFreeSpace, SupportColumnsCloseTheSpaceUnderASeenPoint) {
       c.p_m.emplace_back(0.002f * i, 0.002f * j, 0.1f);
       c.label.push_back(1);
     }
+  // A camera's view whose pixels impose nothing themselves (the support mode needs a camera).
+  cloud::DepthView view;
+  view.K = {4, 3, 2, 2, 1.5, 1};
+  view.range_m.assign(12, cloud::DepthView::kUnconstrained);
+  view.label.assign(12, cloud::kLabelNone);
   ConstraintModel model(settings(SeenFreeMode::kSupport));
-  model.update_cloud(c);
+  model.update_cloud(c, {}, &view);
+  ASSERT_TRUE(model.unseen().uses_support());
   ConstraintState st;
   TickOutput out;
   for (int i = 0; i <= 100; ++i) tick(model, st, Vec3(0.05 - 0.001 * i, 0, 0.05), out);  // under the patch, sideways
