@@ -79,11 +79,19 @@ void SeenFreeSpace::build(const SeenFreeSpaceSettings& s, const cloud::DepthView
     range_m_.resize(N);
     covered_.resize(N);
     const float cap = s.max_range_m > 0 ? static_cast<float>(s.max_range_m) : kInf;
+    // Neighbouring pixels mostly share a label: ask forbidden_label only when it changes.
+    std::int32_t last_label = cloud::kLabelNone;
+    bool last_forbidden = forbidden_label(last_label);
     for (std::size_t i = 0; i < N; ++i) {
       // A pixel of a label that is no forbidden region (the target) imposes nothing; a hole, when
       // holes are allowed, and a pixel without constraint (the arm's own) only the range limit.
       const float r = view->range_m[i];
-      const bool constrains = forbidden_label(i < view->label.size() ? view->label[i] : cloud::kLabelNone);
+      const std::int32_t label = i < view->label.size() ? view->label[i] : cloud::kLabelNone;
+      if (label != last_label) {
+        last_label = label;
+        last_forbidden = forbidden_label(label);
+      }
+      const bool constrains = last_forbidden;
       const bool open = !(r >= 0) || r == kInf || (r == cloud::DepthView::kHole && !s.holes_forbidden);
       range_m_[i] = !constrains ? kInf : open ? cap : std::min(r, cap);
       // Its start is a point of the cloud: the point constraint keeps the tool off it already.

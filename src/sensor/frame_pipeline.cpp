@@ -28,22 +28,29 @@ std::vector<float> reading_ranges(const cloud::OrganizedCloud& raw) {
 constexpr int kArmOutline_px = 4;
 void release_arm_outline(cloud::DepthView& v, int px) {
   const int W = v.K.width, H = v.K.height;
-  std::vector<std::uint8_t> arm(v.range_m.size()), near(v.range_m.size());
-  for (std::size_t i = 0; i < arm.size(); ++i) arm[i] = v.range_m[i] == cloud::DepthView::kUnconstrained;
-  for (int y = 0; y < H; ++y)  // dilate along rows, then along columns (a square of 2 px + 1)
+  // Arm pixels within px along the row (a running count over the window), then along the column.
+  std::vector<std::uint8_t> near(v.range_m.size(), 0);
+  for (int y = 0; y < H; ++y) {
+    const float* row = &v.range_m[static_cast<std::size_t>(y) * W];
+    int count = 0;
+    for (int x = 0; x < std::min(W, px); ++x) count += row[x] == cloud::DepthView::kUnconstrained;
     for (int x = 0; x < W; ++x) {
-      std::uint8_t a = 0;
-      for (int k = std::max(0, x - px); k <= std::min(W - 1, x + px) && !a; ++k) a = arm[static_cast<std::size_t>(y) * W + k];
-      near[static_cast<std::size_t>(y) * W + x] = a;
+      if (x + px < W) count += row[x + px] == cloud::DepthView::kUnconstrained;
+      if (x - px - 1 >= 0) count -= row[x - px - 1] == cloud::DepthView::kUnconstrained;
+      near[static_cast<std::size_t>(y) * W + x] = count > 0;
     }
-  for (int x = 0; x < W; ++x)
-    for (int y = 0; y < H; ++y) {
-      const std::size_t i = static_cast<std::size_t>(y) * W + x;
-      if (v.range_m[i] != cloud::DepthView::kHole) continue;
-      bool a = false;
-      for (int k = std::max(0, y - px); k <= std::min(H - 1, y + px) && !a; ++k) a = near[static_cast<std::size_t>(k) * W + x];
-      if (a) v.range_m[i] = cloud::DepthView::kUnconstrained;
+  }
+  std::vector<int> count(static_cast<std::size_t>(W), 0);
+  for (int y = 0; y < std::min(H, px); ++y)
+    for (int x = 0; x < W; ++x) count[static_cast<std::size_t>(x)] += near[static_cast<std::size_t>(y) * W + x];
+  for (int y = 0; y < H; ++y) {
+    for (int x = 0; x < W; ++x) {
+      if (y + px < H) count[static_cast<std::size_t>(x)] += near[static_cast<std::size_t>(y + px) * W + x];
+      if (y - px - 1 >= 0) count[static_cast<std::size_t>(x)] -= near[static_cast<std::size_t>(y - px - 1) * W + x];
+      float& r = v.range_m[static_cast<std::size_t>(y) * W + x];
+      if (r == cloud::DepthView::kHole && count[static_cast<std::size_t>(x)] > 0) r = cloud::DepthView::kUnconstrained;
     }
+  }
 }
 
 // The seen-free-space view of the frame: the filtered range where the point survived, the raw
