@@ -259,6 +259,8 @@ void FramePipeline::process(sim::World& world, Rng& rng, FrameResult& out) {
     if (b >= 0 && static_cast<std::size_t>(b) < is_arm.size() && is_arm[b]) ++out.robot_points_true;
   std::vector<bool> keep_ids, keep_model;
   out.removed_self_ids = out.removed_self_model = 0;
+  // The arm's padded geometry: the model self-filter's, and the seen-free view's below.
+  const std::vector<cloud::Primitive> arm = arm_primitives(m, d, is_arm, s_.self_filter_margin_m);
   if (s_.ground_truth || s_.self_filter == "ids") {
     cloud::PointCloud tmp = out.cloud;
     out.removed_self_ids = cloud::self_filter_ids(tmp, true_body, is_arm, &keep_ids);
@@ -266,7 +268,7 @@ void FramePipeline::process(sim::World& world, Rng& rng, FrameResult& out) {
   if (s_.ground_truth || s_.self_filter == "model") {
     cloud::PointCloud tmp = out.cloud;
     out.removed_self_model =
-        cloud::self_filter_model(tmp, arm_primitives(m, d, is_arm, s_.self_filter_margin_m), &keep_model);
+        cloud::self_filter_model(tmp, arm, &keep_model);
   }
   std::vector<bool> keep(out.cloud.size(), true);
   if (s_.self_filter == "model") keep = keep_model;
@@ -287,7 +289,7 @@ void FramePipeline::process(sim::World& world, Rng& rng, FrameResult& out) {
   cloud::keep_points(out.cloud, keep);
   out.cloud_pixel.assign(pix_kept.begin(), pix_kept.end());
   out.view = make_view(out.K, out.T_base_cam_est, std::move(raw_range), filt, out.cloud, pix_kept, pix_arm,
-                       s_.self_filter == "none" ? std::vector<cloud::Primitive>{} : arm_primitives(m, d, is_arm, s_.self_filter_margin_m),
+                       s_.self_filter == "none" ? std::vector<cloud::Primitive>{} : arm,
                        out.clean.depth, s_.kinect.noise.max_range_m);
   out.times.self_filter = seconds_since(t0);
 
