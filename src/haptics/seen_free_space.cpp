@@ -55,6 +55,29 @@ Vec3 closest_on_half_line(const HalfLine& h, const Vec3& q) {
   return h.start_m + std::max(0.0, (q - h.start_m).dot(h.dir)) * h.dir;
 }
 
+namespace {
+
+// forbidden_label() asked only when the label changes: neighbouring pixels and points mostly
+// share one, and the question costs a map look-up behind a std::function.
+class LabelRule {
+ public:
+  explicit LabelRule(const std::function<bool(std::int32_t)>& rule) : rule_(rule), forbidden_(rule(label_)) {}
+  bool forbidden(std::int32_t label) {
+    if (label != label_) {
+      label_ = label;
+      forbidden_ = rule_(label);
+    }
+    return forbidden_;
+  }
+
+ private:
+  const std::function<bool(std::int32_t)>& rule_;
+  std::int32_t label_ = cloud::kLabelNone;
+  bool forbidden_;
+};
+
+}  // namespace
+
 void SeenFreeSpace::build(const SeenFreeSpaceSettings& s, const cloud::DepthView* view, const cloud::PointCloud& cloud,
                           const std::function<bool(std::int32_t)>& forbidden_label) {
   const bool want_depth = s.mode == SeenFreeMode::kDepthMap || s.mode == SeenFreeMode::kBoth;
@@ -79,19 +102,12 @@ void SeenFreeSpace::build(const SeenFreeSpaceSettings& s, const cloud::DepthView
     range_m_.resize(N);
     covered_.resize(N);
     const float cap = s.max_range_m > 0 ? static_cast<float>(s.max_range_m) : kInf;
-    // Neighbouring pixels mostly share a label: ask forbidden_label only when it changes.
-    std::int32_t last_label = cloud::kLabelNone;
-    bool last_forbidden = forbidden_label(last_label);
+    LabelRule rule(forbidden_label);
     for (std::size_t i = 0; i < N; ++i) {
       // A pixel of a label that is no forbidden region (the target) imposes nothing; a hole, when
       // holes are allowed, and a pixel without constraint (the arm's own) only the range limit.
       const float r = view->range_m[i];
-      const std::int32_t label = i < view->label.size() ? view->label[i] : cloud::kLabelNone;
-      if (label != last_label) {
-        last_label = label;
-        last_forbidden = forbidden_label(label);
-      }
-      const bool constrains = last_forbidden;
+      const bool constrains = rule.forbidden(i < view->label.size() ? view->label[i] : cloud::kLabelNone);
       const bool open = !(r >= 0) || r == kInf || (r == cloud::DepthView::kHole && !s.holes_forbidden);
       range_m_[i] = !constrains ? kInf : open ? cap : std::min(r, cap);
       // Its start is a point of the cloud: the point constraint keeps the tool off it already.
@@ -118,9 +134,10 @@ void SeenFreeSpace::build(const SeenFreeSpaceSettings& s, const cloud::DepthView
   cell_m_ = s.support_cell_m;
   Eigen::Vector2d lo(1e300, 1e300), hi(-1e300, -1e300);
   const bool labelled = cloud.has_labels();
+  LabelRule rule(forbidden_label);
   auto is_object = [&](std::size_t i) {
     const std::int32_t l = labelled ? cloud.label[i] : 1;
-    return l != cloud::kLabelNone && forbidden_label(l) && cloud.p_m[i].allFinite();
+    return l != cloud::kLabelNone && rule.forbidden(l) && cloud.p_m[i].allFinite();
   };
   for (std::size_t i = 0; i < cloud.size(); ++i)
     if (is_object(i)) {
