@@ -6,6 +6,7 @@
 
 #include "core/error.hpp"
 #include "operator/simulated_operator.hpp"
+#include "sim/ft_sensor.hpp"
 
 namespace pcavr::teleop {
 
@@ -52,6 +53,7 @@ Loop make_loop(const Scenario& sc, const RunOptions& opt) {
   m.master = make_master_model(sc, dt);
   m.constraints = make_constraints_model(sc);
   m.slave = make_slave_model(sc, *rig, q_tool);
+  m.link = make_link_model(sc.link, dt, sc.press.force_scale);
   m.recording = make_recording_model(opt.record, m.slave.target_body, dt);
 
   std::unique_ptr<Task> task = make_task(sc, world, target_goal, m.master.device.peak_force_N);
@@ -71,6 +73,7 @@ Loop make_loop(const Scenario& sc, const RunOptions& opt) {
               std::move(sensing),
               std::move(task),
               make_slave_state(sc, std::move(rig)),
+              make_link_state(m.link, static_cast<std::uint64_t>(sc.seed), m.start_m),
               std::move(metrics),
               std::move(recording),
               last};
@@ -88,11 +91,24 @@ void step(const LoopModel& m, LoopState& s) {
   const MasterOutput master = master_step(
       m.master, s.master, {t, s.last.proxy_m, s.task->goal_m(), &s.sensing.cloud.cloud, target_label, s.last.f_device_N});
   haptics::TickOutput out = constraints_step(m.constraints, s.constraints, master.hip_base_m);
+  // Slave side: state, camera, contact measurement -> link.
   const Vec3 ree = slave_begin(s.slave);
-  if (sensing_step(m.sensing, s.sensing, world, s.tick)) update_constraints(s.constraints, s.sensing.cloud);
-  const bool rendering = s.task->render_contact(world, master.hip_base_m, out);
-  out.f_device_N = command_force(m.master, s.master, out.f_device_N);  // what the device renders
-  const SlaveOutput slave = slave_end(m.slave, s.slave, out.proxy_m);
+  if (sensing_step(m.sensing, s.sensing, world, s.tick)) s.link.frames.offer(s.tick, std::move(s.sensing.frame));
+  const ContactFeedback contact = s.task->sense(world);
+  slave_send(m.link, s.link, s.tick, ree, world.sensors_on() ? sim::wrist_contact_force_base_N(world) : Vec3::Zero(), contact);
+  // Master side: what has arrived; the rendered contact, kept passive, within the device's limits.
+  if (std::optional<SceneCloud> frame = s.link.frames.receive(s.tick)) {
+    s.sensing.cloud = std::move(*frame);
+    ++s.sensing.frames;
+    update_constraints(s.constraints, s.sensing.cloud);
+  }
+  const FeedbackMsg& fb = master_receive(m.link, s.link, s.tick);
+  const Vec3 f_reflected = reflected_force(m.link, s.link, s.tick, out.proxy_m);
+  const bool rendering = s.task->render_contact(fb.contact, master.hip_base_m, f_reflected, out);
+  out.f_device_N = command_force(m.master, s.master, master_passivity(m.link, s.link, out.f_device_N, rendering));
+  master_send(m.link, s.link, s.tick, out.proxy_m, master.hip_base_m, out.f_device_N, rendering);
+  // Slave side: the route as received -> the arm.
+  const SlaveOutput slave = slave_end(m.slave, s.slave, slave_route(m.link, s.link, s.tick, contact));
   s.task->observe(t, ree, out.proxy_m, rendering);
   metrics_step(s.metrics, {ree, out.proxy_m, slave.target_m, out.f_device_N, s.constraints.tick.device.guidance_N, rendering});
   s.last = TickRecord{t, master.hip_base_m, out.proxy_m, ree, out.f_regional_N, out.f_attractive_N, out.f_repulsive_N,
@@ -125,6 +141,12 @@ RunResult finish_run(const LoopModel& m, LoopState& s, double wall_s) {
   r.goal_m = s.task->goal_m();
   r.start_m = m.start_m;
   r.view = s.sensing.cloud.view;
+  r.link = finish_link(s.link);
+  r.metrics.passivity_energy_min_J = std::min(r.link.master_observer_min_J, r.link.slave_observer_min_J);
+  r.metrics.passivity_dissipated_J = r.link.master_dissipated_J + r.link.slave_dissipated_J;
+  r.metrics.passivity_pc_ticks = r.link.master_pc_ticks + r.link.slave_pc_ticks;
+  r.metrics.link_drift_max_m = r.link.drift_max_m;
+  r.metrics.press_speed_rms_m_per_s = r.link.press_speed_rms_m_per_s;
   return r;
 }
 

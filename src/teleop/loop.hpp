@@ -4,13 +4,22 @@
 // (1 ms) through the stages in the order of the data:
 //
 //   master       operator -> device -> mapping (paper 000 eq. 2) -> HIP
-//   constraints  HIP + latest cloud -> constraint engine -> proxy, device force
+//   constraints  HIP + the master's cloud -> constraint engine -> proxy, device force
 //   slave_begin  MuJoCo's kinematics and contacts of the current state
-//   sensing      live camera: a frame delivered (re-indexing the constraints), the next captured
-//   task         a task that renders a contact (press) replaces the constraints' force
+//   sensing      live camera: a processed frame sent to the master, the next captured
+//   task sense   the slave's contact measurement (press: F/T, onset, affRLS)
+//   link         slave -> master: state, contact feedback, frames (a frame that arrives
+//                re-indexes the constraints)
+//   task render  a task that renders a contact (press) replaces the constraints' force,
+//                from the feedback as received; passivity control; the device's limits
+//   link         master -> slave: the proxy (the slave's route), the HIP
 //   slave_end    route -> path follower -> arm controller -> physics integration, collisions
 //   metrics      success dwell, tracking, forces, jitter
 //   recording    trajectory row, video frame
+//
+// The master side (operator, device, constraints, rendering) and the slave side (arm, sensors,
+// contact identification) share nothing but the link's messages (teleop/link.hpp); with the
+// default ideal link they arrive in the tick they were sent.
 //
 // Deterministic and single-threaded but for the camera's workers, whose frames arrive at fixed
 // simulated times (docs/architecture.md).
@@ -20,6 +29,7 @@
 #include <vector>
 
 #include "teleop/constraints.hpp"
+#include "teleop/link.hpp"
 #include "teleop/master.hpp"
 #include "teleop/metrics.hpp"
 #include "teleop/recording.hpp"
@@ -48,6 +58,7 @@ struct LoopModel {
   ConstraintsModel constraints;
   SensingModel sensing;
   SlaveModel slave;
+  LinkModel link;
   RecordingModel recording;
 };
 
@@ -59,6 +70,7 @@ struct LoopState {
   SensingState sensing;
   std::unique_ptr<Task> task;
   SlaveState slave;
+  LinkState link;
   MetricsState metrics;
   RecordingState recording;
   TickRecord last;                 // the latest tick's signals (f_contact_N only when recorded)
@@ -82,6 +94,7 @@ struct RunResult {
   Vec3 goal_m = Vec3::Zero();      // the point to reach (base frame)
   Vec3 start_m = Vec3::Zero();
   cloud::DepthView view;           // the last camera frame's seen-free view (kinect source; else empty)
+  LinkMetrics link;                // what the link and passivity control did
 };
 
 // The run's result from the state after the last step (closes the video).

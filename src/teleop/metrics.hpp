@@ -36,6 +36,16 @@ struct RunMetrics {
   double rendered_force_rms_error_N = 0;
   double k_hat_N_per_m = 0;
   double k_true_N_per_m = 0;
+  // The master-slave link (teleop/link.hpp; slave units): the lower of the two passivity
+  // observers' minima (J), the energy the passivity controllers dissipated (J) and the ticks they
+  // acted, the slave route's largest drift from the proxy it was sent (m), and a press contact's
+  // stability: the slave tool's rms speed once the first contact settled (m/s; a stable press holds
+  // still).
+  double passivity_energy_min_J = 0;
+  double passivity_dissipated_J = 0;
+  long passivity_pc_ticks = 0;
+  double link_drift_max_m = 0;
+  double press_speed_rms_m_per_s = 0;
 };
 
 // One tick's signals, as metrics see them (base frame, m, N).

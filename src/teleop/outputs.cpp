@@ -77,8 +77,65 @@ std::map<std::string, double> metric_values(const RunMetrics& m) {
           {"contact_onset_s", m.contact_onset_s},
           {"rendered_force_rms_error_N", m.rendered_force_rms_error_N},
           {"k_hat_N_per_m", m.k_hat_N_per_m},
-          {"k_true_N_per_m", m.k_true_N_per_m}};
+          {"k_true_N_per_m", m.k_true_N_per_m},
+          {"passivity_energy_min_J", m.passivity_energy_min_J},
+          {"passivity_dissipated_J", m.passivity_dissipated_J},
+          {"passivity_pc_ticks", static_cast<double>(m.passivity_pc_ticks)},
+          {"link_drift_max_m", m.link_drift_max_m},
+          {"press_speed_rms_m_per_s", m.press_speed_rms_m_per_s}};
 }
+
+namespace {
+
+Json channel_json(const ChannelStats& c) {
+  Json j = Json::object();
+  j["sent"] = c.sent;
+  j["lost"] = c.lost;
+  j["delivered"] = c.delivered;
+  j["stale"] = c.stale;
+  j["mean_delay_s"] = c.delivered ? c.sum_delay_s / static_cast<double>(c.delivered) : 0.0;
+  j["max_delay_s"] = c.max_delay_s;
+  return j;
+}
+
+Json port_json(const PortEnergy& e, double observer_min_J, double dissipated_J, long pc_ticks) {
+  Json j = Json::object();
+  j["energy_in_J"] = e.in_J;
+  j["energy_out_J"] = e.out_J;
+  j["observer_min_J"] = observer_min_J;
+  j["dissipated_J"] = dissipated_J;
+  j["controller_ticks"] = pc_ticks;
+  return j;
+}
+
+// What the link and passivity control did (slave units): per direction, per port, the frames.
+Json link_json(const LinkSettings& s, const LinkMetrics& l) {
+  Json j = Json::object();
+  j["delay_s"] = s.channel.delay_s;
+  j["jitter_s"] = s.channel.jitter_s;
+  j["rate_hz"] = s.channel.rate_hz;
+  j["loss"] = name(s.channel.loss.model);
+  j["passivity"] = name(s.passivity);
+  j["to_slave"] = channel_json(l.to_slave);
+  j["to_master"] = channel_json(l.to_master);
+  Json f = Json::object();
+  f["offered"] = l.frames.offered;
+  f["dropped_busy"] = l.frames.dropped_busy;
+  f["lost"] = l.frames.lost;
+  f["delivered"] = l.frames.delivered;
+  f["stale"] = l.frames.stale;
+  f["mean_delay_s"] = l.frames.delivered ? l.frames.sum_delay_s / static_cast<double>(l.frames.delivered) : 0.0;
+  f["max_delay_s"] = l.frames.max_delay_s;
+  j["frames"] = f;
+  j["master_port"] = port_json(l.master_port, l.master_observer_min_J, l.master_dissipated_J, l.master_pc_ticks);
+  j["slave_port"] = port_json(l.slave_port, l.slave_observer_min_J, l.slave_dissipated_J, l.slave_pc_ticks);
+  j["drift_max_m"] = l.drift_max_m;
+  j["drift_final_m"] = l.drift_final_m;
+  j["press_speed_rms_m_per_s"] = l.press_speed_rms_m_per_s;
+  return j;
+}
+
+}  // namespace
 
 Json metrics_json(const Scenario& sc, const RunResult& r) {
   const RunMetrics& m = r.metrics;
@@ -115,6 +172,7 @@ Json metrics_json(const Scenario& sc, const RunResult& r) {
     j["k_hat_N_per_m"] = m.k_hat_N_per_m;
     j["k_true_N_per_m"] = m.k_true_N_per_m;
   }
+  if (!make_link_model(sc.link, 0.001, 1.0).ideal || sc.link.passivity != Passivity::kNone) j["link"] = link_json(sc.link, r.link);
   Json goal = Json::array();
   for (int i = 0; i < 3; ++i) goal.push_back(r.goal_m[i]);
   j["goal_m"] = goal;

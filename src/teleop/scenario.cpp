@@ -21,6 +21,26 @@ YAML::Node merged(const YAML::Node& base, const YAML::Node& over) {
   return out;
 }
 
+// `extends: base.yaml` (relative to the file): the base scenario with this file's keys merged
+// over it, bases of bases included (at most 8 deep, so a cycle is an error, not a hang). An
+// expect: block is the file's own: a derived scenario that states bounds replaces the base's.
+YAML::Node extended(const YamlNode& doc, const std::string& path, int depth) {
+  const YamlNode ext = doc.at("extends");
+  if (depth >= 8) ext.fail("more than 8 nested extends: (a cycle?)");
+  const std::filesystem::path base = std::filesystem::path(path).parent_path() / ext.as_string();
+  if (!std::filesystem::exists(base)) ext.fail("no scenario file '" + base.string() + "' to extend");
+  YamlNode base_doc = YamlNode::load_file(base.string());
+  if (!base_doc.is_map()) base_doc.fail("expected a scenario mapping");
+  YAML::Node base_root = base_doc.has("extends") ? extended(base_doc, base.string(), depth + 1) : base_doc.raw();
+  YAML::Node own = YAML::Clone(doc.raw());
+  own.remove("extends");
+  if (own["expect"]) {
+    base_root.remove("expect");
+    base_root.remove("expect_kinect");
+  }
+  return merged(base_root, own);
+}
+
 }  // namespace
 
 Scenario load_scenario(const std::string& path, const std::vector<std::string>& overrides) {
@@ -28,6 +48,7 @@ Scenario load_scenario(const std::string& path, const std::vector<std::string>& 
   if (!doc.is_map()) doc.fail("expected a scenario mapping");
   // Overrides edit the parsed tree in place (a clone would lose the line numbers).
   YAML::Node root = doc.raw();
+  if (doc.has("extends")) root = extended(doc, path, 0);
   for (const auto& o : overrides) apply_override(root, o);
   const YamlNode node(root, path, "");
 

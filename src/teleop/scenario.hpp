@@ -14,6 +14,7 @@
 #include "operator/mapping.hpp"
 #include "operator/scripted_operator.hpp"
 #include "operator/simulated_operator.hpp"
+#include "teleop/link_settings.hpp"
 #include "teleop/scene_cloud.hpp"
 
 namespace pcavr::teleop {
@@ -108,6 +109,15 @@ struct CloudSourceSettings {
   }
 };
 
+// What the master renders of a press contact: paper 001's model-mediated force (affRLS's m̂ b̂ k̂
+// on the master's own tool state: the link carries parameters, the force loop stays local) or
+// direct force reflection of the slave's measured wrist force (the force itself crosses the link,
+// closing a delayed force-feedback loop: the case passivity control exists for).
+enum class PressFeedback { kModel, kForce };
+inline constexpr config::EnumNames<PressFeedback, 2> kPressFeedbackNames{
+    {{PressFeedback::kModel, "model"}, {PressFeedback::kForce, "force"}}};
+constexpr const auto& enum_names(PressFeedback) { return kPressFeedbackNames; }
+
 // Press tasks (paper 001): the MDS plate, the slave's measurements, its estimator, and how the
 // rendered contact force is scaled onto the device.
 struct PressSettings {
@@ -116,6 +126,7 @@ struct PressSettings {
   estimation::AffrlsSettings affrls;
   double press_depth_m = 0.01;       // the operator aims this far below the plate's surface
   double force_scale = 0.1;          // device N per contact N (a 30 N press feels like 3 N)
+  PressFeedback feedback = PressFeedback::kModel;
 
   template <class V>
   void visit(V& v) {
@@ -125,6 +136,7 @@ struct PressSettings {
     v("affrls", affrls, "the estimator");
     v("press_depth_m", press_depth_m, "intended press depth (m)", Range{0.0, 0.1});
     v("force_scale", force_scale, "device N per contact N", Range{1e-4, 10.0});
+    v("feedback", feedback, "model (affRLS's estimate rendered on the master) | force (the measured force reflected)");
   }
 };
 
@@ -142,6 +154,7 @@ struct Scenario {
   haptics::HapticsSettings haptics;      // preset + constraints.params, after overrides
   CloudSourceSettings cloud;
   PressSettings press;
+  LinkSettings link;                     // the master-slave link (default ideal)
   double duration_s = 20.0;
   int seed = 1;
   bool stop_when_done = true;            // end the run once the task is reached and dwelt
@@ -160,6 +173,7 @@ struct Scenario {
     v("environment", environment, "I (visual only) or II (haptic constraints)");
     v("cloud", cloud, "point cloud source");
     v("press", press, "press task: plate, sensing, estimator, rendering");
+    v("link", link, "master-slave link: delay, jitter, loss, rate, frames, passivity");
     v("duration_s", duration_s, "duration limit (s)", Range{0.001, 3600.0});
     v("seed", seed, "seed of every random source", Range{0, 2147483647});
     v("stop_when_done", stop_when_done, "stop once the task is done");

@@ -38,10 +38,7 @@ SensingState make_sensing_state(const Scenario& sc, const SensingModel& model, s
 bool sensing_step(const SensingModel& model, SensingState& s, const sim::World& world, long tick) {
   if (model.frame_every_ticks <= 0 || tick == 0 || tick % model.frame_every_ticks != 0) return false;
   const bool arrived = s.camera->in_flight() >= static_cast<std::size_t>(model.latency_frames);
-  if (arrived) {
-    s.camera->collect(s.cloud);
-    ++s.frames;
-  }
+  if (arrived) s.camera->collect(s.frame);
   s.camera->begin(world, model.goal_base_m);
   return arrived;
 }

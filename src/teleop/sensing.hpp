@@ -22,8 +22,9 @@ struct SensingModel {
 
 struct SensingState {
   std::unique_ptr<KinectCloud> camera;  // kinect source only
-  SceneCloud cloud;                     // the latest delivered cloud (base frame)
-  long frames = 0;                      // live frames delivered after the first
+  SceneCloud cloud;                     // the master's cloud: the latest frame the link delivered (base frame)
+  SceneCloud frame;                     // the newest frame out of the pipeline (slave side), before the link
+  long frames = 0;                      // live frames that reached the master after the first
 };
 
 SensingModel make_sensing_model(const Scenario& sc, double dt_s, const Vec3& goal_base_m);
@@ -33,8 +34,8 @@ SensingState make_sensing_state(const Scenario& sc, const SensingModel& model, s
                                 const std::vector<std::string>& unforbidden);
 
 // Camera tick `tick` (after World::begin_step()): the frame captured latency_frames periods ago
-// is delivered into state.cloud and the next capture starts -- first, so that the caller's
-// re-index overlaps it. Returns true when a new cloud was delivered.
+// comes out of the pipeline into state.frame and the next capture starts -- first, so that the
+// caller's re-index overlaps it. Returns true when a new frame came out.
 bool sensing_step(const SensingModel& model, SensingState& state, const sim::World& world, long tick);
 
 }  // namespace pcavr::teleop

@@ -77,33 +77,41 @@ class PressTask : public Task {
  public:
   PressTask(const Vec3& goal_m, const Scenario& sc, sim::World& world, double device_peak_force_N)
       : Task(goal_m, sc.task),
-        contact_(world, sc.press, device_peak_force_N, static_cast<std::uint64_t>(sc.seed), world.timestep_s()) {}
+        slave_(world, sc.press, static_cast<std::uint64_t>(sc.seed), world.timestep_s()),
+        master_(sc.press, device_peak_force_N, world.timestep_s()) {}
 
   bool target_forbidden() const override { return false; }  // the tool presses it
 
-  bool render_contact(sim::World& world, const Vec3& hip_base_m, haptics::TickOutput& out) override {
-    const PressTick pt = contact_.step(world, hip_base_m);
-    if (!pt.in_contact) return false;
-    out.f_device_N = pt.f_device_base_N;  // rendered contact replaces the virtual fixtures
+  ContactFeedback sense(sim::World& world) override { return slave_.step(world); }
+
+  bool render_contact(const ContactFeedback& fb, const Vec3& hip_base_m, const Vec3& f_reflected_base_N,
+                      haptics::TickOutput& out) override {
+    const PressRender pr = master_.step(fb, hip_base_m, f_reflected_base_N);
+    if (!pr.rendering) return false;
+    out.f_device_N = pr.f_device_base_N;  // rendered contact replaces the virtual fixtures
     out.f_regional_N = out.f_attractive_N = out.f_repulsive_N = Vec3::Zero();
-    error_sq_N2_ += (pt.f_rendered_N - pt.f_true_N) * (pt.f_rendered_N - pt.f_true_N);
+    // What the operator is given against what the slave's tool feels now (across a delayed
+    // link the two differ by the delay).
+    const double e_N = pr.f_rendered_N - slave_.f_true_N();
+    error_sq_N2_ += e_N * e_N;
     ++rendered_ticks_;
-    k_hat_N_per_m_ = pt.theta_hat.z();
+    k_hat_N_per_m_ = fb.theta_hat.z();
     return true;
   }
 
   void finish(RunMetrics& m) const override {
-    m.contact_onset_s = contact_.onset_s();
+    m.contact_onset_s = slave_.onset_s();
     m.rendered_force_rms_error_N = rendered_ticks_ ? std::sqrt(error_sq_N2_ / static_cast<double>(rendered_ticks_)) : 0.0;
     m.k_hat_N_per_m = k_hat_N_per_m_;
-    m.k_true_N_per_m = contact_.cell().plate().stiffness_N_per_m;
+    m.k_true_N_per_m = slave_.cell().plate().stiffness_N_per_m;
   }
 
  protected:
   double slave_distance_m(const Vec3&, bool rendering) const override { return rendering ? 0.0 : 1e9; }
 
  private:
-  PressContact contact_;
+  PressSlave slave_;
+  PressMaster master_;
   double error_sq_N2_ = 0;
   long rendered_ticks_ = 0;
   double k_hat_N_per_m_ = 0;

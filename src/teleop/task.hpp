@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "haptics/engine.hpp"
+#include "teleop/link_messages.hpp"
 #include "sim/world.hpp"
 #include "teleop/scenario.hpp"
 
@@ -38,9 +39,16 @@ class Task {
   // it is not forbidden.
   std::vector<std::string> unforbidden_bodies() const;
 
-  // After World::begin_step(), with this tick's HIP: a task that renders a contact replaces the
-  // constraints' forces in `out` with it and returns true while it does (by default: none).
-  virtual bool render_contact(sim::World&, const Vec3& /*hip_base_m*/, haptics::TickOutput& /*out*/) { return false; }
+  // Slave side, after World::begin_step(): what the task measures of a contact, sent to the
+  // master (by default: nothing).
+  virtual ContactFeedback sense(sim::World&) { return {}; }
+  // Master side, with this tick's HIP and the latest feedback received over the link: a task that
+  // renders a contact replaces the constraints' forces in `out` with it and returns true while it
+  // does (by default: none). `f_reflected_base_N`: the force the link returns for direct reflection.
+  virtual bool render_contact(const ContactFeedback&, const Vec3& /*hip_base_m*/, const Vec3& /*f_reflected_base_N*/,
+                              haptics::TickOutput& /*out*/) {
+    return false;
+  }
   // Success bookkeeping at the end of a tick: slave tool, proxy, and whether a contact was rendered.
   void observe(double t_s, const Vec3& ree_base_m, const Vec3& proxy_base_m, bool rendering);
   double reached_s() const { return slave_.reached_s; }        // slave tool dwelt at the goal (-1: not yet)

@@ -16,6 +16,15 @@ foreach(f IN LISTS pcavr_scenarios)
   set_tests_properties(scenario.${name} scenario.${name}.kinect scenario.${name}.kinect_live PROPERTIES TIMEOUT 900)
   set_tests_properties(scenario.${name}.kinect_live PROPERTIES LABELS live_camera)
 endforeach()
+# The master-slave link scenarios (config/scenarios/link/): the press task's delay sweep with and
+# without passivity control, bursty loss, and reach tasks over a 500 ms round trip; each file
+# states its cloud source and is held to its own expect: block.
+file(GLOB pcavr_link_scenarios CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/config/scenarios/link/*.yaml)
+foreach(f IN LISTS pcavr_link_scenarios)
+  get_filename_component(name ${f} NAME_WE)
+  add_test(NAME scenario.link.${name} COMMAND pcavr check ${f} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(scenario.link.${name} PROPERTIES TIMEOUT 900)
+endforeach()
 target_compile_definitions(teleop_study_cli PRIVATE PCAVR_EXE="$<TARGET_FILE:pcavr>")
 target_include_directories(teleop_study_cli PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 add_dependencies(teleop_study_cli pcavr)

@@ -16,7 +16,6 @@ TEST(SensingStep, TheSceneCloudIsCapturedOnceAndNeverReplaced) {
   EXPECT_GT(s.cloud.cloud.size(), 10000u);
   EXPECT_EQ(s.cloud.clusters.size(), 6u);  // three obstacles, three targets
   for (long k = 0; k < 200; ++k) EXPECT_FALSE(sensing_step(model, s, rig.world(), k));
-  EXPECT_EQ(s.frames, 0);
 }
 
 TEST(SensingStep, AnUnforbiddenBodyIsLeftOutOfTheSceneCloud) {
@@ -46,7 +45,7 @@ TEST(SensingStep, ALiveFrameArrivesLatencyPeriodsAfterItsCapture) {
   }
   // Captures at 33, 66, 99, 132 ms; the one of 33 ms is delivered two periods later.
   EXPECT_EQ(delivered, (std::vector<long>{99, 132}));
-  EXPECT_EQ(s.frames, 2);
+  EXPECT_GT(s.frame.cloud.size(), 20000u);  // the newest frame out of the pipeline, for the link
   EXPECT_EQ(s.camera->in_flight(), 2u);
 }
 

@@ -39,7 +39,7 @@ TEST(Task, ReachAimsAtTheTargetTopAndSucceedsOnlyWhenTheOperatorIsDoneToo) {
   EXPECT_TRUE(task->finished(true));
   haptics::TickOutput out;
   out.f_device_N = Vec3(1, 2, 3);
-  EXPECT_FALSE(task->render_contact(rig.world(), goal, out));
+  EXPECT_FALSE(task->render_contact(task->sense(rig.world()), goal, Vec3(0, 0, 5), out));
   EXPECT_EQ(out.f_device_N, Vec3(1, 2, 3));  // a reach renders no contact of its own
 }
 
