@@ -37,11 +37,7 @@ bool parse_double(const std::string& s, double* out) {
   return end && *end == '\0' && end != s.c_str();
 }
 
-}  // namespace
-
-CsvTable read_numeric_csv(const std::string& path, std::size_t min_columns) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path + ": file not found or unreadable");
+CsvTable read_csv_stream(std::istream& in, const std::string& path, std::size_t min_columns) {
   CsvTable table;
   std::string line;
   int lineno = 0;
@@ -76,6 +72,19 @@ CsvTable read_numeric_csv(const std::string& path, std::size_t min_columns) {
     table.rows.push_back(std::move(row));
   }
   return table;
+}
+
+}  // namespace
+
+CsvTable read_numeric_csv(const std::string& path, std::size_t min_columns) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path + ": file not found or unreadable");
+  return read_csv_stream(in, path, min_columns);
+}
+
+CsvTable parse_numeric_csv(const std::string& text, const std::string& name, std::size_t min_columns) {
+  std::istringstream in(text);
+  return read_csv_stream(in, name, min_columns);
 }
 
 }  // namespace pcavr

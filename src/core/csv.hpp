@@ -14,5 +14,7 @@ struct CsvTable {
 
 // Reads a numeric table; every row must have `min_columns` or more values, all finite.
 CsvTable read_numeric_csv(const std::string& path, std::size_t min_columns);
+// The same, from the text of a table; `name` stands for the file in messages.
+CsvTable parse_numeric_csv(const std::string& text, const std::string& name, std::size_t min_columns);
 
 }  // namespace pcavr

@@ -17,8 +17,9 @@ Vec3 ToolPath::at(double t) const {
   return (1 - a) * p_base_m[i - 1] + a * p_base_m[i];
 }
 
-ToolPath load_tool_path_csv(const std::string& path) {
-  const CsvTable table = read_numeric_csv(path, 4);
+namespace {
+
+ToolPath tool_path_from(const CsvTable& table, const std::string& path) {
   if (table.rows.empty()) throw InputError(path + ": no waypoints (expected rows of t, x, y, z)");
   // Columns by name when the header has them (x, y, z or hip_x, hip_y, hip_z, e.g. a run's
   // trajectory.csv), else the first four.
@@ -36,6 +37,14 @@ ToolPath load_tool_path_csv(const std::string& path) {
     p.p_base_m.emplace_back(r[static_cast<std::size_t>(cx)], r[static_cast<std::size_t>(cy)], r[static_cast<std::size_t>(cz)]);
   }
   return p;
+}
+
+}  // namespace
+
+ToolPath load_tool_path_csv(const std::string& path) { return tool_path_from(read_numeric_csv(path, 4), path); }
+
+ToolPath parse_tool_path_csv(const std::string& text, const std::string& name) {
+  return tool_path_from(parse_numeric_csv(text, name, 4), name);
 }
 
 }  // namespace pcavr

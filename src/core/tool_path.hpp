@@ -20,5 +20,7 @@ struct ToolPath {
 // picks those columns, so a run's trajectory.csv replays as it is); times must increase strictly.
 // Errors name the file and the row.
 ToolPath load_tool_path_csv(const std::string& path);
+// The same, from the text of a path file; `name` stands for the file in messages.
+ToolPath parse_tool_path_csv(const std::string& text, const std::string& name);
 
 }  // namespace pcavr

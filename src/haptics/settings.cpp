@@ -14,11 +14,21 @@ void validate(const HapticsSettings& s, const std::string& where) {
     if (!std::isfinite(x) || x < 0) throw InputError(where + ": guidance.pff_region_weights: expected finite numbers >= 0");
 }
 
-HapticsSettings load_haptics_settings(const std::string& yaml_path) {
+namespace {
+
+HapticsSettings settings_from(const YamlNode& doc) {
   HapticsSettings s;
-  config::load_into(YamlNode::load_file(yaml_path), s);
-  validate(s, yaml_path);
+  config::load_into(doc, s);
+  validate(s, doc.file());
   return s;
+}
+
+}  // namespace
+
+HapticsSettings load_haptics_settings(const std::string& yaml_path) { return settings_from(YamlNode::load_file(yaml_path)); }
+
+HapticsSettings parse_haptics_settings(const std::string& text, const std::string& name) {
+  return settings_from(YamlNode::parse(text, name));
 }
 
 }  // namespace pcavr::haptics

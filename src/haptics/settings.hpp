@@ -152,6 +152,8 @@ struct HapticsSettings {
 
 // Loads and checks (cross-field rules too); InputError names the file and key.
 HapticsSettings load_haptics_settings(const std::string& yaml_path);
+// The same, from YAML text; `name` stands for the file in messages.
+HapticsSettings parse_haptics_settings(const std::string& text, const std::string& name);
 // Cross-field checks of settings from any source; `where` names the source in messages.
 void validate(const HapticsSettings& s, const std::string& where);
 

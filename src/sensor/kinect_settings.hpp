@@ -67,5 +67,7 @@ struct KinectSettings {
 
 // Loads settings from YAML (InputError naming file/line/key on bad input).
 KinectSettings load_kinect_settings(const std::string& yaml_path);
+// The same, from YAML text; `name` stands for the file in messages.
+KinectSettings parse_kinect_settings(const std::string& text, const std::string& name);
 
 }  // namespace pcavr::sensor

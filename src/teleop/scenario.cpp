@@ -21,10 +21,8 @@ YAML::Node merged(const YAML::Node& base, const YAML::Node& over) {
   return out;
 }
 
-}  // namespace
-
-Scenario load_scenario(const std::string& path, const std::vector<std::string>& overrides) {
-  YamlNode doc = YamlNode::load_file(path);
+Scenario scenario_from(const YamlNode& doc, const std::vector<std::string>& overrides) {
+  const std::string& path = doc.file();
   if (!doc.is_map()) doc.fail("expected a scenario mapping");
   // Overrides edit the parsed tree in place (a clone would lose the line numbers).
   YAML::Node root = doc.raw();
@@ -80,6 +78,16 @@ Scenario load_scenario(const std::string& path, const std::vector<std::string>& 
   if (sc.operator_.kind == OperatorKind::kScripted && sc.operator_.path_file.empty() && sc.operator_.waypoints_m.size() < 1)
     node.at("operator").fail("a scripted operator needs waypoints_m or path_file");
   return sc;
+}
+
+}  // namespace
+
+Scenario load_scenario(const std::string& path, const std::vector<std::string>& overrides) {
+  return scenario_from(YamlNode::load_file(path), overrides);
+}
+
+Scenario parse_scenario(const std::string& text, const std::string& name, const std::vector<std::string>& overrides) {
+  return scenario_from(YamlNode::parse(text, name), overrides);
 }
 
 }  // namespace pcavr::teleop

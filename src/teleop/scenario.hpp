@@ -171,5 +171,7 @@ struct Scenario {
 // (preset file, method, params merged over the preset) and keeps `expect` for checks. Paths in
 // the file resolve against the source tree when not found as given.
 Scenario load_scenario(const std::string& path, const std::vector<std::string>& overrides = {});
+// The same, from YAML text; `name` stands for the file in messages (and gives the scenario's name).
+Scenario parse_scenario(const std::string& text, const std::string& name, const std::vector<std::string>& overrides = {});
 
 }  // namespace pcavr::teleop
