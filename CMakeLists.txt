@@ -13,6 +13,10 @@ endif()
 option(PCAVR_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(PCAVR_BUILD_BENCHMARKS "Build the Google Benchmark programs in tests/bench" ON)
 option(PCAVR_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(PCAVR_FUZZ "Build only the libFuzzer targets of tests/fuzz (clang; scripts/fuzz)" OFF)
+if(PCAVR_FUZZ AND NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  message(FATAL_ERROR "PCAVR_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_C_COMPILER=clang")
+endif()
 
 find_program(PCAVR_CCACHE ccache)
 if(PCAVR_CCACHE)
@@ -54,6 +58,12 @@ function(pcavr_module name)
   target_link_libraries(pcavr_${name} PUBLIC ${ARG_DEPS})
   pcavr_warnings(pcavr_${name})
 endfunction()
+
+# The fuzz build compiles the parsers it exercises itself: nothing else of the project.
+if(PCAVR_FUZZ)
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
 
 add_subdirectory(src)
 
