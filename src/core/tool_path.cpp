@@ -27,9 +27,13 @@ ToolPath tool_path_from(const CsvTable& table, const std::string& path) {
   if (cx < 0 || cy < 0 || cz < 0) cx = table.column("hip_x"), cy = table.column("hip_y"), cz = table.column("hip_z");
   if (cx < 0 || cy < 0 || cz < 0) ct = 0, cx = 1, cy = 2, cz = 3;
   if (ct < 0) ct = 0;
+  const auto needed = static_cast<std::size_t>(std::max({ct, cx, cy, cz})) + 1;  // a header can name a far column
   ToolPath p;
   for (std::size_t i = 0; i < table.rows.size(); ++i) {
     const auto& r = table.rows[i];
+    if (r.size() < needed)
+      throw InputError(path + ": waypoint " + std::to_string(i + 1) + ": expected " + std::to_string(needed) +
+                       " values (the header's t, x, y, z columns), got " + std::to_string(r.size()));
     const double t = r[static_cast<std::size_t>(ct)];
     if (!p.t_s.empty() && t <= p.t_s.back())
       throw InputError(path + ": waypoint " + std::to_string(i + 1) + ": time " + std::to_string(t) + " s does not increase");
