@@ -57,7 +57,12 @@ std::vector<YamlNode> YamlNode::items() const {
 std::vector<std::string> YamlNode::keys() const {
   if (!node_.IsMap()) fail("expected a mapping");
   std::vector<std::string> out;
-  for (const auto& kv : node_) out.push_back(kv.first.as<std::string>());
+  for (const auto& kv : node_) {
+    // A sequence or mapping as a key (`? [a, b]`, `{a: 1}: x`) names nothing a reader knows.
+    if (kv.first.IsSequence() || kv.first.IsMap())
+      YamlNode(kv.first, file_, key_path_).fail("expected plain keys, got a " + std::string(kv.first.IsMap() ? "mapping" : "sequence") + " as a key");
+    out.push_back(kv.first.as<std::string>());
+  }
   return out;
 }
 

@@ -28,7 +28,8 @@ class YamlNode {
   YamlNode at(const std::string& key) const;
   // Elements of a sequence; throws InputError if this is not a sequence.
   std::vector<YamlNode> items() const;
-  // Keys of a mapping in file order; throws InputError if this is not a mapping.
+  // Keys of a mapping in file order; throws InputError if this is not a mapping or a key is not a
+  // scalar.
   std::vector<std::string> keys() const;
 
   // Scalar conversions; a wrong type throws InputError naming file, line, key and the expected type.

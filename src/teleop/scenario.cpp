@@ -1,6 +1,7 @@
 #include "teleop/scenario.hpp"
 
 #include <filesystem>
+#include <optional>
 
 #include "core/error.hpp"
 #include "core/files.hpp"
@@ -11,12 +12,15 @@ namespace pcavr::teleop {
 namespace {
 
 // Deep merge of `over` onto `base` (mappings merge key by key; anything else replaces).
-YAML::Node merged(const YAML::Node& base, const YAML::Node& over) {
-  if (!over.IsMap() || !base.IsMap()) return YAML::Clone(over);
+YAML::Node merged(const YAML::Node& base, const YamlNode& over) {
+  if (!over.is_map() || !base.IsMap()) return YAML::Clone(over.raw());
   YAML::Node out = YAML::Clone(base);
-  for (const auto& kv : over) {
-    const std::string key = kv.first.as<std::string>();
-    out[key] = out[key] ? merged(out[key], kv.second) : YAML::Clone(kv.second);
+  const std::vector<std::string> keys = over.keys();  // rejects keys that are not plain scalars
+  std::size_t i = 0;
+  for (const auto& kv : over.raw()) {
+    const std::string& key = keys[i++];
+    const YamlNode child(kv.second, over.file(), over.key_path() + "." + key);
+    out[key] = out[key] ? merged(out[key], child) : YAML::Clone(kv.second);
   }
   return out;
 }
@@ -34,7 +38,7 @@ Scenario scenario_from(const YamlNode& doc, const std::vector<std::string>& over
   sc.name = std::filesystem::path(path).stem().string();
 
   // The two blocks that are not plain settings are read here; the field list reads the rest.
-  YAML::Node params;
+  std::optional<YamlNode> params;
   std::string method;  // overrides the preset's guidance.method when set
   if (node.has("constraints")) {
     const YamlNode c = node.at("constraints");
@@ -42,7 +46,7 @@ Scenario scenario_from(const YamlNode& doc, const std::vector<std::string>& over
     for (const auto& key : c.keys()) {
       if (key == "preset") sc.constraints_preset = c.at(key).as_string();
       else if (key == "method") method = c.at(key).as_string();
-      else if (key == "params") params = c.at(key).raw();
+      else if (key == "params") params = c.at(key);
       else c.at(key).fail("unknown key '" + key + "' (known keys: preset, method, params)");
     }
   }
@@ -67,7 +71,7 @@ Scenario scenario_from(const YamlNode& doc, const std::vector<std::string>& over
   // Constraint parameters: the preset file, with the scenario's params merged over it.
   const std::string preset = resolve_data_path(sc.constraints_preset).string();
   YamlNode preset_doc = YamlNode::load_file(preset);
-  YAML::Node hp = params ? merged(preset_doc.raw(), params) : preset_doc.raw();
+  YAML::Node hp = params ? merged(preset_doc.raw(), *params) : preset_doc.raw();
   config::load_into(YamlNode(hp, params ? path + " (constraints.params over " + preset + ")" : preset, ""), sc.haptics);
   if (!method.empty() && !config::parse_enum(method, sc.haptics.guidance.method))
     node.at("constraints").at("method").fail("'" + method + "' is not one of: " + config::enum_choices<haptics::GuidanceMethod>());
