@@ -37,7 +37,8 @@ bool looks_like_pcd(const std::string& path) {
     if (std::find(std::begin(known), std::end(known), key) == std::end(known)) return false;
     fields |= key == "FIELDS";
     if (key == "DATA") {
-      data = true;
+      const std::string kind = line.substr(std::min(line.size(), key.size() + 1));
+      data = kind.rfind("ascii", 0) == 0 || kind.rfind("binary", 0) == 0;  // binary, binary_compressed
       break;
     }
   }
@@ -54,8 +55,14 @@ PointCloud read_pcd(const std::string& path, std::size_t* dropped_nan, PcdGrid* 
   Eigen::Vector4f origin = Eigen::Vector4f::Zero();
   Eigen::Quaternionf orientation = Eigen::Quaternionf::Identity();
   int version = 0;
-  if (!looks_like_pcd(path) || reader.read(path, blob, origin, orientation, version) < 0)
-    throw InputError(path + ": not a readable PCD file");
+  if (!looks_like_pcd(path)) throw InputError(path + ": not a readable PCD file");
+  try {
+    if (reader.read(path, blob, origin, orientation, version) < 0) throw InputError(path + ": not a readable PCD file");
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::exception& e) {  // PCL's header parser throws what its own parsing throws (std::out_of_range, ...)
+    throw InputError(path + ": not a readable PCD file (" + e.what() + ")");
+  }
   if (!has_field(blob, "x") || !has_field(blob, "y") || !has_field(blob, "z"))
     throw InputError(path + ": PCD has no x, y, z fields");
   if (dropped_nan) *dropped_nan = 0;
