@@ -45,6 +45,17 @@ bool looks_like_pcd(const std::string& path) {
   return fields && data;
 }
 
+// PCL's conversions copy each field from its offset without checking it against the point size
+// or the data against WIDTH x HEIGHT (a header like SIZE 4 0 0 reads past the data).
+bool fields_fit(const pcl::PCLPointCloud2& blob) {
+  for (const auto& f : blob.fields) {
+    const auto size = static_cast<std::size_t>(pcl::getFieldSize(f.datatype));
+    if (size == 0 || f.offset + size * std::max<std::size_t>(f.count, 1) > blob.point_step) return false;
+  }
+  const std::size_t rows = blob.height, row = static_cast<std::size_t>(blob.width) * blob.point_step;
+  return blob.row_step >= row && blob.data.size() >= static_cast<std::size_t>(blob.row_step) * rows;
+}
+
 }  // namespace
 
 PointCloud read_pcd(const std::string& path, std::size_t* dropped_nan, PcdGrid* grid) {
@@ -65,6 +76,7 @@ PointCloud read_pcd(const std::string& path, std::size_t* dropped_nan, PcdGrid* 
   }
   if (!has_field(blob, "x") || !has_field(blob, "y") || !has_field(blob, "z"))
     throw InputError(path + ": PCD has no x, y, z fields");
+  if (!fields_fit(blob)) throw InputError(path + ": PCD header's SIZE/TYPE/COUNT do not fit its points or data");
   if (dropped_nan) *dropped_nan = 0;
   if (grid) *grid = PcdGrid{};
   if (static_cast<std::size_t>(blob.width) * blob.height == 0) return PointCloud{};  // PCL indexes [0] even when empty
