@@ -17,8 +17,9 @@ Vec3 ToolPath::at(double t) const {
   return (1 - a) * p_base_m[i - 1] + a * p_base_m[i];
 }
 
-ToolPath load_tool_path_csv(const std::string& path) {
-  const CsvTable table = read_numeric_csv(path, 4);
+namespace {
+
+ToolPath tool_path_from(const CsvTable& table, const std::string& path) {
   if (table.rows.empty()) throw InputError(path + ": no waypoints (expected rows of t, x, y, z)");
   // Columns by name when the header has them (x, y, z or hip_x, hip_y, hip_z, e.g. a run's
   // trajectory.csv), else the first four.
@@ -26,9 +27,13 @@ ToolPath load_tool_path_csv(const std::string& path) {
   if (cx < 0 || cy < 0 || cz < 0) cx = table.column("hip_x"), cy = table.column("hip_y"), cz = table.column("hip_z");
   if (cx < 0 || cy < 0 || cz < 0) ct = 0, cx = 1, cy = 2, cz = 3;
   if (ct < 0) ct = 0;
+  const auto needed = static_cast<std::size_t>(std::max({ct, cx, cy, cz})) + 1;  // a header can name a far column
   ToolPath p;
   for (std::size_t i = 0; i < table.rows.size(); ++i) {
     const auto& r = table.rows[i];
+    if (r.size() < needed)
+      throw InputError(path + ": waypoint " + std::to_string(i + 1) + ": expected " + std::to_string(needed) +
+                       " values (the header's t, x, y, z columns), got " + std::to_string(r.size()));
     const double t = r[static_cast<std::size_t>(ct)];
     if (!p.t_s.empty() && t <= p.t_s.back())
       throw InputError(path + ": waypoint " + std::to_string(i + 1) + ": time " + std::to_string(t) + " s does not increase");
@@ -36,6 +41,14 @@ ToolPath load_tool_path_csv(const std::string& path) {
     p.p_base_m.emplace_back(r[static_cast<std::size_t>(cx)], r[static_cast<std::size_t>(cy)], r[static_cast<std::size_t>(cz)]);
   }
   return p;
+}
+
+}  // namespace
+
+ToolPath load_tool_path_csv(const std::string& path) { return tool_path_from(read_numeric_csv(path, 4), path); }
+
+ToolPath parse_tool_path_csv(const std::string& text, const std::string& name) {
+  return tool_path_from(parse_numeric_csv(text, name, 4), name);
 }
 
 }  // namespace pcavr

@@ -1,6 +1,8 @@
 #include "teleop/scenario.hpp"
 
 #include <filesystem>
+#include <optional>
+#include <utility>
 
 #include "core/error.hpp"
 #include "core/files.hpp"
@@ -11,12 +13,15 @@ namespace pcavr::teleop {
 namespace {
 
 // Deep merge of `over` onto `base` (mappings merge key by key; anything else replaces).
-YAML::Node merged(const YAML::Node& base, const YAML::Node& over) {
-  if (!over.IsMap() || !base.IsMap()) return YAML::Clone(over);
+YAML::Node merged(const YAML::Node& base, const YamlNode& over) {
+  if (!over.is_map() || !base.IsMap()) return YAML::Clone(over.raw());
   YAML::Node out = YAML::Clone(base);
-  for (const auto& kv : over) {
-    const std::string key = kv.first.as<std::string>();
-    out[key] = out[key] ? merged(out[key], kv.second) : YAML::Clone(kv.second);
+  const std::vector<std::string> keys = over.keys();  // rejects keys that are not plain scalars
+  std::size_t i = 0;
+  for (const auto& kv : over.raw()) {
+    const std::string& key = keys[i++];
+    const YamlNode child(kv.second, over.file(), over.key_path() + "." + key);
+    out[key] = out[key] ? merged(out[key], child) : YAML::Clone(kv.second);
   }
   return out;
 }
@@ -34,17 +39,16 @@ YAML::Node extended(const YamlNode& doc, const std::string& path, int depth) {
   YAML::Node base_root = base_doc.has("extends") ? extended(base_doc, base.string(), depth + 1) : base_doc.raw();
   YAML::Node own = YAML::Clone(doc.raw());
   own.remove("extends");
-  if (own["expect"]) {
+  if (std::as_const(own)["expect"]) {
     base_root.remove("expect");
     base_root.remove("expect_kinect");
   }
-  return merged(base_root, own);
+  return merged(base_root, YamlNode(own, path, ""));
 }
 
-}  // namespace
 
-Scenario load_scenario(const std::string& path, const std::vector<std::string>& overrides) {
-  YamlNode doc = YamlNode::load_file(path);
+Scenario scenario_from(const YamlNode& doc, const std::vector<std::string>& overrides) {
+  const std::string& path = doc.file();
   if (!doc.is_map()) doc.fail("expected a scenario mapping");
   // Overrides edit the parsed tree in place (a clone would lose the line numbers).
   YAML::Node root = doc.raw();
@@ -57,7 +61,7 @@ Scenario load_scenario(const std::string& path, const std::vector<std::string>& 
   sc.name = std::filesystem::path(path).stem().string();
 
   // The two blocks that are not plain settings are read here; the field list reads the rest.
-  YAML::Node params;
+  std::optional<YamlNode> params;
   std::string method;  // overrides the preset's guidance.method when set
   if (node.has("constraints")) {
     const YamlNode c = node.at("constraints");
@@ -65,7 +69,7 @@ Scenario load_scenario(const std::string& path, const std::vector<std::string>& 
     for (const auto& key : c.keys()) {
       if (key == "preset") sc.constraints_preset = c.at(key).as_string();
       else if (key == "method") method = c.at(key).as_string();
-      else if (key == "params") params = c.at(key).raw();
+      else if (key == "params") params = c.at(key);
       else c.at(key).fail("unknown key '" + key + "' (known keys: preset, method, params)");
     }
   }
@@ -90,7 +94,7 @@ Scenario load_scenario(const std::string& path, const std::vector<std::string>& 
   // Constraint parameters: the preset file, with the scenario's params merged over it.
   const std::string preset = resolve_data_path(sc.constraints_preset).string();
   YamlNode preset_doc = YamlNode::load_file(preset);
-  YAML::Node hp = params ? merged(preset_doc.raw(), params) : preset_doc.raw();
+  YAML::Node hp = params ? merged(preset_doc.raw(), *params) : preset_doc.raw();
   config::load_into(YamlNode(hp, params ? path + " (constraints.params over " + preset + ")" : preset, ""), sc.haptics);
   if (!method.empty() && !config::parse_enum(method, sc.haptics.guidance.method))
     node.at("constraints").at("method").fail("'" + method + "' is not one of: " + config::enum_choices<haptics::GuidanceMethod>());
@@ -101,6 +105,16 @@ Scenario load_scenario(const std::string& path, const std::vector<std::string>& 
   if (sc.operator_.kind == OperatorKind::kScripted && sc.operator_.path_file.empty() && sc.operator_.waypoints_m.size() < 1)
     node.at("operator").fail("a scripted operator needs waypoints_m or path_file");
   return sc;
+}
+
+}  // namespace
+
+Scenario load_scenario(const std::string& path, const std::vector<std::string>& overrides) {
+  return scenario_from(YamlNode::load_file(path), overrides);
+}
+
+Scenario parse_scenario(const std::string& text, const std::string& name, const std::vector<std::string>& overrides) {
+  return scenario_from(YamlNode::parse(text, name), overrides);
 }
 
 }  // namespace pcavr::teleop
