@@ -172,7 +172,11 @@ Json metrics_json(const Scenario& sc, const RunResult& r) {
     j["k_hat_N_per_m"] = m.k_hat_N_per_m;
     j["k_true_N_per_m"] = m.k_true_N_per_m;
   }
-  if (!make_link_model(sc.link, 0.001, 1.0).ideal || sc.link.passivity != Passivity::kNone) j["link"] = link_json(sc.link, r.link);
+  // The link's record where it can say something: a real link, passivity control, or a force
+  // that crosses it (shipped runs without one keep their metrics.json as it was).
+  if (!make_link_model(sc.link, 0.001, 1.0).ideal || sc.link.passivity != Passivity::kNone ||
+      (sc.task.kind == TaskKind::kPress && sc.press.feedback == PressFeedback::kForce))
+    j["link"] = link_json(sc.link, r.link);
   Json goal = Json::array();
   for (int i = 0; i < 3; ++i) goal.push_back(r.goal_m[i]);
   j["goal_m"] = goal;
