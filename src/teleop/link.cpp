@@ -22,6 +22,19 @@ Vec3 fresh_wave(const Vec3& wave, long arrived_tick, long tick, const ChannelSet
   return arrived_tick >= 0 && tick - arrived_tick < period ? wave : Vec3::Zero();
 }
 
+// TDPA's drift compensation: a step of the slave's route back towards the proxy, at most
+// `max_step_m`, and only as far as the observed energy surplus pays for the energy the step gives
+// out against the contact force, so the observer stays >= 0 (the drift the slave controller
+// built up is taken back when the network has energy to spare).
+Vec3 drift_return_m(const Vec3& drift_m, const Vec3& f_env_N, double surplus_J, double max_step_m) {
+  const double d = drift_m.norm();
+  if (d == 0 || surplus_J <= 0) return Vec3::Zero();
+  Vec3 dx = -drift_m * (std::min(d, max_step_m) / d);
+  const double cost_J = std::max(0.0, -f_env_N.dot(dx));  // output energy of the step
+  if (cost_J > surplus_J) dx *= surplus_J / cost_J;
+  return dx;
+}
+
 }  // namespace
 
 FrameLink::FrameLink(const LinkSettings& s, double dt_s, std::uint64_t seed)
@@ -191,6 +204,10 @@ Vec3 slave_route(const LinkModel& m, LinkState& s, long tick, const ContactFeedb
         s.m.slave_dissipated_J -= e_obs_J;
         s.drift_m += dx;
         route += dx;
+      } else if (m.s.drift_return_m_per_s > 0) {
+        const Vec3 back = drift_return_m(s.drift_m, f_env, e_obs_J, m.s.drift_return_m_per_s * m.dt_s);
+        s.drift_m += back;
+        route += back;
       }
     }
   }

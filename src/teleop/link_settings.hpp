@@ -79,6 +79,7 @@ struct LinkSettings {
   FrameLinkSettings frames;
   Passivity passivity = Passivity::kNone;
   double wave_impedance_Ns_per_m = 50.0;  // b of the wave transform (slave units)
+  double drift_return_m_per_s = 0.0;      // TDPA: speed at which the slave's yield is taken back (0: never)
 
   template <class V>
   void visit(V& v) {
@@ -88,6 +89,8 @@ struct LinkSettings {
     v("passivity", passivity, "none | tdpa | wave");
     v("wave_impedance_Ns_per_m", wave_impedance_Ns_per_m, "wave variables: characteristic impedance b (N s/m)",
       Range{1e-3, 1e5});
+    v("drift_return_m_per_s", drift_return_m_per_s, "TDPA: speed of the drift compensation, paid from the energy surplus (m/s)",
+      Range{0.0, 1.0});
   }
 };
 

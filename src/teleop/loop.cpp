@@ -146,6 +146,7 @@ RunResult finish_run(const LoopModel& m, LoopState& s, double wall_s) {
   r.metrics.passivity_dissipated_J = r.link.master_dissipated_J + r.link.slave_dissipated_J;
   r.metrics.passivity_pc_ticks = r.link.master_pc_ticks + r.link.slave_pc_ticks;
   r.metrics.link_drift_max_m = r.link.drift_max_m;
+  r.metrics.link_drift_final_m = r.link.drift_final_m;
   r.metrics.press_speed_rms_m_per_s = r.link.press_speed_rms_m_per_s;
   return r;
 }

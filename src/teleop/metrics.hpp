@@ -45,6 +45,7 @@ struct RunMetrics {
   double passivity_dissipated_J = 0;
   long passivity_pc_ticks = 0;
   double link_drift_max_m = 0;
+  double link_drift_final_m = 0;       // ... and at the end (what drift compensation took back shows here)
   double press_speed_rms_m_per_s = 0;
 };
 

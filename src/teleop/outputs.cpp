@@ -82,6 +82,7 @@ std::map<std::string, double> metric_values(const RunMetrics& m) {
           {"passivity_dissipated_J", m.passivity_dissipated_J},
           {"passivity_pc_ticks", static_cast<double>(m.passivity_pc_ticks)},
           {"link_drift_max_m", m.link_drift_max_m},
+          {"link_drift_final_m", m.link_drift_final_m},
           {"press_speed_rms_m_per_s", m.press_speed_rms_m_per_s}};
 }
 
