@@ -99,7 +99,8 @@ LinkState make_link_state(const LinkModel& m, std::uint64_t seed, const Vec3& st
   return s;
 }
 
-void slave_send(const LinkModel& m, LinkState& s, long tick, const Vec3& ree, const Vec3& f_wrist, const ContactFeedback& c) {
+FeedbackMsg slave_feedback(const LinkModel& m, LinkState& s, long tick, const Vec3& ree, const Vec3& f_wrist,
+                           const ContactFeedback& c) {
   // Press stability: the slave tool's speed once the first contact has settled (a stable press
   // holds still; a delayed force loop that generates energy makes it bounce).
   if (c.onsets > 0) {
@@ -119,7 +120,11 @@ void slave_send(const LinkModel& m, LinkState& s, long tick, const Vec3& ree, co
     const Vec3 F_s = c.in_contact ? Vec3(-c.f_env_base_N) : Vec3::Zero();  // the slave's force on the plate
     msg.wave_v = wave_slave_return(m.s.wave_impedance_Ns_per_m, F_s);
   }
-  s.to_master.send(tick, msg);
+  return msg;
+}
+
+void slave_send(const LinkModel& m, LinkState& s, long tick, const Vec3& ree, const Vec3& f_wrist, const ContactFeedback& c) {
+  s.to_master.send(tick, slave_feedback(m, s, tick, ree, f_wrist, c));
 }
 
 const FeedbackMsg& master_receive(const LinkModel&, LinkState& s, long tick) {
@@ -167,11 +172,17 @@ void master_send(const LinkModel& m, LinkState& s, long tick, const Vec3& proxy,
   s.to_slave.send(tick, msg);
 }
 
+void slave_accept(LinkState& s, long tick, const CommandMsg& msg) {
+  s.at_slave = msg;
+  s.at_slave_tick = tick;
+}
+
 Vec3 slave_route(const LinkModel& m, LinkState& s, long tick, const ContactFeedback& c) {
-  if (std::optional<CommandMsg> r = s.to_slave.receive(tick)) {
-    s.at_slave = *r;
-    s.at_slave_tick = tick;
-  }
+  if (std::optional<CommandMsg> r = s.to_slave.receive(tick)) slave_accept(s, tick, *r);
+  return slave_route_held(m, s, tick, c);
+}
+
+Vec3 slave_route_held(const LinkModel& m, LinkState& s, long tick, const ContactFeedback& c) {
   const Vec3 f_env = c.in_contact ? c.f_env_base_N : Vec3::Zero();  // the environment's force on the tool
   Vec3 route = s.route_m;
   if (m.s.passivity == Passivity::kWave) {

@@ -102,12 +102,19 @@ LinkState make_link_state(const LinkModel& model, std::uint64_t seed, const Vec3
 
 void slave_send(const LinkModel& model, LinkState& state, long tick, const Vec3& ree_base_m, const Vec3& f_wrist_base_N,
                 const ContactFeedback& contact);
+// slave_send's message without the channel (the UDP slave sends it itself; teleop/udp_slave.hpp).
+FeedbackMsg slave_feedback(const LinkModel& model, LinkState& state, long tick, const Vec3& ree_base_m,
+                           const Vec3& f_wrist_base_N, const ContactFeedback& contact);
 const FeedbackMsg& master_receive(const LinkModel& model, LinkState& state, long tick);
 Vec3 reflected_force(const LinkModel& model, LinkState& state, long tick, const Vec3& proxy_base_m);
 Vec3 master_passivity(const LinkModel& model, LinkState& state, const Vec3& f_device_base_N, bool rendering);
 void master_send(const LinkModel& model, LinkState& state, long tick, const Vec3& proxy_base_m, const Vec3& hip_base_m,
                  const Vec3& f_device_base_N, bool rendering);
 Vec3 slave_route(const LinkModel& model, LinkState& state, long tick, const ContactFeedback& contact);
+// A command that arrived outside the simulated channel (over UDP), held from `tick` on.
+void slave_accept(LinkState& state, long tick, const CommandMsg& msg);
+// slave_route on the command held, without reading the channel.
+Vec3 slave_route_held(const LinkModel& model, LinkState& state, long tick, const ContactFeedback& contact);
 // The run's link metrics (channel and frame counts, press stability).
 LinkMetrics finish_link(const LinkState& state);
 

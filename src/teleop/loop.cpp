@@ -19,7 +19,8 @@ Vec3 site_position_m(const sim::World& w, const std::string& name, const std::st
   return Vec3(p[0], p[1], p[2]);
 }
 
-// Paces the loop to the wall clock: true when tick `ticks_done` finished after its deadline.
+}  // namespace
+
 bool missed_deadline(std::chrono::steady_clock::time_point wall0, long ticks_done, double dt_s) {
   const auto deadline =
       wall0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(ticks_done * dt_s));
@@ -27,8 +28,6 @@ bool missed_deadline(std::chrono::steady_clock::time_point wall0, long ticks_don
   std::this_thread::sleep_until(deadline);
   return false;
 }
-
-}  // namespace
 
 Loop make_loop(const Scenario& sc, const RunOptions& opt) {
   std::unique_ptr<sim::Rig> rig = load_rig(sc);
@@ -80,9 +79,32 @@ Loop make_loop(const Scenario& sc, const RunOptions& opt) {
   return Loop{std::move(m), std::move(s)};
 }
 
+SlaveSensed slave_sense(const LoopModel& m, LoopState& s, bool offer_frames) {
+  sim::World& world = s.slave.rig->world();
+  SlaveSensed out;
+  out.ree_base_m = slave_begin(s.slave);
+  if (sensing_step(m.sensing, s.sensing, world, s.tick) && offer_frames) s.link.frames.offer(s.tick, std::move(s.sensing.frame));
+  out.contact = s.task->sense(world);
+  out.f_wrist_base_N = world.sensors_on() ? sim::wrist_contact_force_base_N(world) : Vec3::Zero();
+  return out;
+}
+
+void end_tick(const LoopModel& m, LoopState& s, const TickEnd& e) {
+  const double t = static_cast<double>(s.tick) * m.dt_s;
+  const haptics::TickOutput& out = e.out;
+  s.task->observe(t, e.ree_base_m, out.proxy_m, e.rendering);
+  metrics_step(s.metrics, {e.ree_base_m, out.proxy_m, e.slave.target_m, out.f_device_N, s.constraints.tick.device.guidance_N,
+                           e.rendering});
+  s.last = TickRecord{t, e.hip_base_m, out.proxy_m, e.ree_base_m, out.f_regional_N, out.f_attractive_N, out.f_repulsive_N,
+                      out.f_device_N, Vec3::Zero(), out.in_contact, e.slave.collision};
+  record_step(m.recording, s.recording, s.slave.rig->world(), s.last, s.sensing.cloud.cloud, s.tick);
+  if (e.master_done && s.metrics.m.operator_done_s < 0) s.metrics.m.operator_done_s = t;
+  ++s.tick;
+  s.done = s.tick >= m.ticks || (m.stop_when_done && s.task->finished(e.master_done));
+}
+
 void step(const LoopModel& m, LoopState& s) {
   const double t = static_cast<double>(s.tick) * m.dt_s;
-  sim::World& world = s.slave.rig->world();
   // The operator's screen: the virtual robot (the proxy), the goal and the latest cloud; under
   // its hand, last tick's device force.
   std::int32_t target_label = -1;
@@ -92,10 +114,8 @@ void step(const LoopModel& m, LoopState& s) {
       m.master, s.master, {t, s.last.proxy_m, s.task->goal_m(), &s.sensing.cloud.cloud, target_label, s.last.f_device_N});
   haptics::TickOutput out = constraints_step(m.constraints, s.constraints, master.hip_base_m);
   // Slave side: state, camera, contact measurement -> link.
-  const Vec3 ree = slave_begin(s.slave);
-  if (sensing_step(m.sensing, s.sensing, world, s.tick)) s.link.frames.offer(s.tick, std::move(s.sensing.frame));
-  const ContactFeedback contact = s.task->sense(world);
-  slave_send(m.link, s.link, s.tick, ree, world.sensors_on() ? sim::wrist_contact_force_base_N(world) : Vec3::Zero(), contact);
+  const SlaveSensed sensed = slave_sense(m, s, true);
+  slave_send(m.link, s.link, s.tick, sensed.ree_base_m, sensed.f_wrist_base_N, sensed.contact);
   // Master side: what has arrived; the rendered contact, kept passive, within the device's limits.
   if (std::optional<SceneCloud> frame = s.link.frames.receive(s.tick)) {
     s.sensing.cloud = std::move(*frame);
@@ -108,15 +128,8 @@ void step(const LoopModel& m, LoopState& s) {
   out.f_device_N = command_force(m.master, s.master, master_passivity(m.link, s.link, out.f_device_N, rendering));
   master_send(m.link, s.link, s.tick, out.proxy_m, master.hip_base_m, out.f_device_N, rendering);
   // Slave side: the route as received -> the arm.
-  const SlaveOutput slave = slave_end(m.slave, s.slave, slave_route(m.link, s.link, s.tick, contact));
-  s.task->observe(t, ree, out.proxy_m, rendering);
-  metrics_step(s.metrics, {ree, out.proxy_m, slave.target_m, out.f_device_N, s.constraints.tick.device.guidance_N, rendering});
-  s.last = TickRecord{t, master.hip_base_m, out.proxy_m, ree, out.f_regional_N, out.f_attractive_N, out.f_repulsive_N,
-                      out.f_device_N, Vec3::Zero(), out.in_contact, slave.collision};
-  record_step(m.recording, s.recording, world, s.last, s.sensing.cloud.cloud, s.tick);
-  if (master.done && s.metrics.m.operator_done_s < 0) s.metrics.m.operator_done_s = t;
-  ++s.tick;
-  s.done = s.tick >= m.ticks || (m.stop_when_done && s.task->finished(master.done));
+  const SlaveOutput slave = slave_end(m.slave, s.slave, slave_route(m.link, s.link, s.tick, sensed.contact));
+  end_tick(m, s, {master.hip_base_m, out, sensed.ree_base_m, slave, rendering, master.done});
 }
 
 RunResult finish_run(const LoopModel& m, LoopState& s, double wall_s) {

@@ -23,6 +23,7 @@
 //
 // Deterministic and single-threaded but for the camera's workers, whose frames arrive at fixed
 // simulated times (docs/architecture.md).
+#include <chrono>
 #include <functional>
 #include <memory>
 #include <string>
@@ -86,6 +87,31 @@ struct Loop {
 Loop make_loop(const Scenario& scenario, const RunOptions& options = {});
 // One haptic tick.
 void step(const LoopModel& model, LoopState& state);
+
+// The halves of step() that are the slave's own, for a slave whose master is elsewhere (the UDP
+// slave, teleop/udp_slave.hpp) and for step() itself.
+struct SlaveSensed {
+  Vec3 ree_base_m = Vec3::Zero();      // slave tool centre before this tick's integration
+  Vec3 f_wrist_base_N = Vec3::Zero();  // wrist F/T contact force (zero with the sensor off)
+  ContactFeedback contact;             // the task's contact measurement
+};
+// Kinematics and contacts, the camera (its processed frame offered to the link's frame path when
+// `offer_frames`, else dropped), the task's contact measurement.
+SlaveSensed slave_sense(const LoopModel& model, LoopState& state, bool offer_frames);
+// What the end of a tick books: the task's success, metrics, the trajectory row and video frame.
+struct TickEnd {
+  Vec3 hip_base_m;
+  const haptics::TickOutput& out;  // proxy and forces as the master had them
+  Vec3 ree_base_m;
+  SlaveOutput slave;
+  bool rendering = false;          // a task rendered a contact
+  bool master_done = false;        // the operator considers the task done
+};
+// Books the tick, advances it and decides whether the run is done.
+void end_tick(const LoopModel& model, LoopState& state, const TickEnd& end);
+// Paces a loop to the wall clock from `wall0`: sleeps until tick `ticks_done`'s deadline, or
+// returns true when it is already past.
+bool missed_deadline(std::chrono::steady_clock::time_point wall0, long ticks_done, double dt_s);
 
 struct RunResult {
   RunMetrics metrics;
