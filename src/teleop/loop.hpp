@@ -26,6 +26,7 @@
 #include <chrono>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -38,6 +39,7 @@
 #include "teleop/sensing.hpp"
 #include "teleop/slave.hpp"
 #include "teleop/task.hpp"
+#include "teleop/udp_metrics.hpp"
 
 namespace pcavr::teleop {
 
@@ -121,6 +123,7 @@ struct RunResult {
   Vec3 start_m = Vec3::Zero();
   cloud::DepthView view;           // the last camera frame's seen-free view (kinect source; else empty)
   LinkMetrics link;                // what the link and passivity control did
+  std::optional<UdpRunMetrics> udp;  // a run whose master was a UDP peer (teleop/udp_slave.hpp)
 };
 
 // The run's result from the state after the last step (closes the video).

@@ -135,6 +135,33 @@ Json link_json(const LinkSettings& s, const LinkMetrics& l) {
   return j;
 }
 
+// A run over UDP: the datagrams and what they were, the master's silences, how the run ended.
+Json udp_json(const UdpRunMetrics& u, long missed_deadlines) {
+  const UdpStats& d = u.datagrams;
+  Json j = Json::object();
+  j["bind"] = u.bind;
+  j["master"] = u.master;
+  j["received"] = d.received;
+  j["accepted"] = d.accepted;
+  j["malformed"] = d.malformed;
+  j["out_of_order"] = d.out_of_order;
+  j["duplicate"] = d.duplicate;
+  j["foreign"] = d.foreign;
+  j["superseded"] = d.superseded;
+  j["feedback_sent"] = d.sent;
+  j["feedback_send_errors"] = d.send_errors;
+  j["held_ticks"] = u.held_ticks;
+  j["silent_intervals"] = u.silent_intervals;
+  j["silent_total_s"] = u.silent_total_s;
+  j["silent_max_s"] = u.silent_max_s;
+  j["first_silent_s"] = u.first_silent_s >= 0 ? Json(u.first_silent_s) : Json();
+  j["master_lost"] = u.master_lost;
+  j["lost_after_s"] = u.lost_after_s;
+  j["end_after_s"] = u.end_after_s;
+  j["missed_deadlines"] = missed_deadlines;
+  return j;
+}
+
 }  // namespace
 
 Json metrics_json(const Scenario& sc, const RunResult& r) {
@@ -173,6 +200,7 @@ Json metrics_json(const Scenario& sc, const RunResult& r) {
     j["k_true_N_per_m"] = m.k_true_N_per_m;
   }
   if (!make_link_model(sc.link, 0.001, 1.0).ideal || sc.link.passivity != Passivity::kNone) j["link"] = link_json(sc.link, r.link);
+  if (r.udp) j["udp"] = udp_json(*r.udp, m.missed_deadlines);
   Json goal = Json::array();
   for (int i = 0; i < 3; ++i) goal.push_back(r.goal_m[i]);
   j["goal_m"] = goal;

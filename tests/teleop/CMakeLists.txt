@@ -78,3 +78,15 @@ set_tests_properties(golden.study_quick PROPERTIES FIXTURES_REQUIRED study_quick
 # The loop stays simple enough to change safely: no function in src/teleop longer than 80 lines.
 file(GLOB pcavr_teleop_cpp CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/teleop/*.cpp)
 add_test(NAME teleop.function_lengths COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/function_lengths -n 80 ${pcavr_teleop_cpp})
+
+# The UDP master on the loopback interface (tests/teleop/udp_loopback.py): the example master
+# drives the link scenario udp_free_env1 over UDP to the in-process run's result; bad datagrams
+# are counted and dropped; a master that falls silent ends the run with a device-loss fault; no
+# master is exit 3, a bad --master URL exit 2. Wall-clock runs: serial, each bounded.
+foreach(check IN ITEMS match bad_input master_loss no_master bad_url)
+  add_test(NAME udp.loopback.${check}
+           COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/teleop/udp_loopback.py $<TARGET_FILE:pcavr> ${check}
+                   ${CMAKE_BINARY_DIR}/udp_loopback
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(udp.loopback.${check} PROPERTIES TIMEOUT 60 RUN_SERIAL TRUE LABELS udp)
+endforeach()
