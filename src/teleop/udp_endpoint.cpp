@@ -129,6 +129,13 @@ void UdpEndpoint::send(const FeedbackMsg& msg) {
     ++stats_.send_errors;  // the master's socket is gone or its buffer full: feedback is best effort
 }
 
+std::uint16_t UdpEndpoint::port() const {
+  sockaddr_in sa{};
+  socklen_t len = sizeof sa;
+  if (::getsockname(fd_, reinterpret_cast<sockaddr*>(&sa), &len) != 0) return 0;
+  return ntohs(sa.sin_port);
+}
+
 std::string UdpEndpoint::master() const {
   if (!has_master_) return "";
   char ip[INET_ADDRSTRLEN] = {};

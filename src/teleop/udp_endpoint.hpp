@@ -36,7 +36,8 @@ struct UdpStats {
 
 class UdpEndpoint {
  public:
-  // Binds; RuntimeError when the address cannot be bound (in use, not local).
+  // Binds (port 0: any free port); RuntimeError when the address cannot be bound (in use, not
+  // local), InputError when HOST does not resolve.
   explicit UdpEndpoint(const UdpAddress& bind);
   ~UdpEndpoint();
   UdpEndpoint(const UdpEndpoint&) = delete;
@@ -49,6 +50,7 @@ class UdpEndpoint {
   // Sends the feedback to the master (nothing before the master is known).
   void send(const FeedbackMsg& msg);
 
+  std::uint16_t port() const;  // the bound port (the one chosen when bound to port 0)
   bool has_master() const { return has_master_; }
   std::string master() const;  // "HOST:PORT" of the master, or "" before it is known
   const UdpStats& stats() const { return stats_; }
