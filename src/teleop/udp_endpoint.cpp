@@ -83,7 +83,10 @@ bool UdpEndpoint::wait_readable(double timeout_s) const {
 std::optional<CommandMsg> UdpEndpoint::poll() {
   std::optional<CommandMsg> newest;
   std::uint8_t buf[wire::kMaxDatagramBytes];
-  for (;;) {
+  // Bounded: a sender flooding the port delays the tick by at most this many reads; the rest
+  // waits for the next tick (or is dropped by the kernel when the socket's buffer is full).
+  constexpr int kMaxReadsPerPoll = 1024;
+  for (int reads = 0; reads < kMaxReadsPerPoll; ++reads) {
     sockaddr_in from{};
     socklen_t from_len = sizeof from;
     const ssize_t n = ::recvfrom(fd_, buf, sizeof buf, MSG_TRUNC, reinterpret_cast<sockaddr*>(&from), &from_len);

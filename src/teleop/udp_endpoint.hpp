@@ -45,7 +45,7 @@ class UdpEndpoint {
 
   // Waits up to `timeout_s` for a datagram to read; true when one is waiting.
   bool wait_readable(double timeout_s) const;
-  // Reads every datagram waiting; the newest accepted command among them, if any.
+  // Reads the datagrams waiting (at most 1024 per call); the newest accepted command among them.
   std::optional<CommandMsg> poll();
   // Sends the feedback to the master (nothing before the master is known).
   void send(const FeedbackMsg& msg);
