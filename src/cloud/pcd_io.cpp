@@ -37,11 +37,23 @@ bool looks_like_pcd(const std::string& path) {
     if (std::find(std::begin(known), std::end(known), key) == std::end(known)) return false;
     fields |= key == "FIELDS";
     if (key == "DATA") {
-      data = true;
+      const std::string kind = line.substr(std::min(line.size(), key.size() + 1));
+      data = kind.rfind("ascii", 0) == 0 || kind.rfind("binary", 0) == 0;  // binary, binary_compressed
       break;
     }
   }
   return fields && data;
+}
+
+// PCL's conversions copy each field from its offset without checking it against the point size
+// or the data against WIDTH x HEIGHT (a header like SIZE 4 0 0 reads past the data).
+bool fields_fit(const pcl::PCLPointCloud2& blob) {
+  for (const auto& f : blob.fields) {
+    const auto size = static_cast<std::size_t>(pcl::getFieldSize(f.datatype));
+    if (size == 0 || f.offset + size * std::max<std::size_t>(f.count, 1) > blob.point_step) return false;
+  }
+  const std::size_t rows = blob.height, row = static_cast<std::size_t>(blob.width) * blob.point_step;
+  return blob.row_step >= row && blob.data.size() >= static_cast<std::size_t>(blob.row_step) * rows;
 }
 
 }  // namespace
@@ -54,10 +66,17 @@ PointCloud read_pcd(const std::string& path, std::size_t* dropped_nan, PcdGrid* 
   Eigen::Vector4f origin = Eigen::Vector4f::Zero();
   Eigen::Quaternionf orientation = Eigen::Quaternionf::Identity();
   int version = 0;
-  if (!looks_like_pcd(path) || reader.read(path, blob, origin, orientation, version) < 0)
-    throw InputError(path + ": not a readable PCD file");
+  if (!looks_like_pcd(path)) throw InputError(path + ": not a readable PCD file");
+  try {
+    if (reader.read(path, blob, origin, orientation, version) < 0) throw InputError(path + ": not a readable PCD file");
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::exception& e) {  // PCL's header parser throws what its own parsing throws (std::out_of_range, ...)
+    throw InputError(path + ": not a readable PCD file (" + e.what() + ")");
+  }
   if (!has_field(blob, "x") || !has_field(blob, "y") || !has_field(blob, "z"))
     throw InputError(path + ": PCD has no x, y, z fields");
+  if (!fields_fit(blob)) throw InputError(path + ": PCD header's SIZE/TYPE/COUNT do not fit its points or data");
   if (dropped_nan) *dropped_nan = 0;
   if (grid) *grid = PcdGrid{};
   if (static_cast<std::size_t>(blob.width) * blob.height == 0) return PointCloud{};  // PCL indexes [0] even when empty

@@ -1,8 +1,6 @@
 // The UDP wire format's decoders (teleop/wire_format): any bytes as a datagram. A decoder never
 // reads past `size` (the sanitizers see it), and what it accepts is canonical: encoding the
 // decoded message again gives the same bytes, every number finite.
-// Target line for tests/fuzz/CMakeLists.txt:
-//   pcavr_fuzz_target(udp SOURCES teleop/wire_format.cpp SEEDS tests/fuzz/seeds/udp/*)
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
