@@ -78,3 +78,4 @@ pcavr_fuzz_target(study SOURCES teleop/study_spec.cpp SEEDS config/study/*.yaml 
 pcavr_fuzz_target(dataset_spec SOURCES dataset/spec.cpp SEEDS config/dataset/*.yaml DICT yaml.dict)
 pcavr_fuzz_target(tool_path SOURCES core/tool_path.cpp SEEDS config/paths/*.csv tests/app/data/*.csv)
 pcavr_fuzz_target(set_override SOURCES app/args.cpp haptics/settings.cpp SEEDS tests/fuzz/seeds/set_override/* DICT set.dict)
+pcavr_fuzz_target(udp SOURCES teleop/wire_format.cpp SEEDS tests/fuzz/seeds/udp/*)
