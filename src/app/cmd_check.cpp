@@ -62,15 +62,27 @@ int run_check(const std::vector<std::string>& argv) {
     c.file = f;
     c.name = std::filesystem::path(f).stem().string();
     const auto t0 = std::chrono::steady_clock::now();
+    teleop::Scenario sc;
     try {
-      const teleop::Scenario sc = teleop::load_scenario(f, args.values("set"));
+      sc = teleop::load_scenario(f, args.values("set"));
       teleop::RunOptions opt;
       opt.record = false;
       const teleop::RunResult r = teleop::run_scenario(sc, opt);
-      c.lines = teleop::check_expectations(sc.expect_yaml, teleop::metric_values(r.metrics), f);
+      auto values = teleop::metric_values(r.metrics);
+      if (!sc.faults.empty()) {  // a faults: block's figures, and no physics failure
+        values.merge(teleop::fault_metric_values(r.faults, r.fault_records, r.force_health));
+        values["physics_failure"] = 0;
+      }
+      c.lines = teleop::check_expectations(sc.expect_yaml, values, f);
     } catch (const InputError& e) {
       c.error = e.what();
       bad_input = true;
+    } catch (const PhysicsError& e) {
+      // Passes only a scenario whose expect: block asks for it (physics_failure: true).
+      if (sc.faults.empty() || sc.expect_yaml.find("physics_failure") == std::string::npos) c.error = e.what();
+      else
+        c.lines = teleop::check_expectations(sc.expect_yaml, {{"physics_failure", 1.0}, {"physics_failure_s", e.t_s}}, f);
+      std::printf("%s: %s\n", c.name.c_str(), e.what());
     }
     c.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     std::string text;

@@ -33,6 +33,8 @@ void print_help() {
       "  2  bad input: missing or malformed file (scene, URDF, YAML, CSV, PCD), unknown key or\n"
       "     option, value out of range; the message names the file, line or key\n"
       "  3  the run itself failed (for instance no offscreen rendering context)\n"
+      "  4  the physics failed: a MuJoCo warning (contact or constraint buffer full, bad\n"
+      "     qpos/qvel/qacc/ctrl); the message names the warning and the simulated time\n"
       "\nPaths to shipped files (models/, scenes/, config/) may be given relative to the source tree.\n");
 }
 
@@ -67,6 +69,9 @@ int main(int argc, char** argv) {
   } catch (const InputError& e) {
     std::fprintf(stderr, "pcavr %s: error: %s\n", it->name.c_str(), e.what());
     return static_cast<int>(ExitCode::kBadInput);
+  } catch (const PhysicsError& e) {
+    std::fprintf(stderr, "pcavr %s: physics failed: %s\n", it->name.c_str(), e.what());
+    return static_cast<int>(ExitCode::kPhysics);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "pcavr %s: failed: %s\n", it->name.c_str(), e.what());
     return static_cast<int>(ExitCode::kRuntime);

@@ -144,7 +144,7 @@ FramePipeline::FramePipeline(const sim::World& world, const PipelineSettings& s)
   }
 }
 
-void FramePipeline::process(sim::World& world, Rng& rng, FrameResult& out) {
+void FramePipeline::process(sim::World& world, Rng& rng, FrameResult& out, const FrameFaults* faults) {
   const mjModel* m = world.model();
   mjData* d = world.data();
   using clock = std::chrono::steady_clock;
@@ -176,6 +176,8 @@ void FramePipeline::process(sim::World& world, Rng& rng, FrameResult& out) {
   if (need_ids)
     for (std::size_t i = 0; i < N; ++i)
       if (source[i] >= 0) out.body_id.id[i] = body_clean.id[static_cast<std::size_t>(source[i])];
+  out.pixels_corrupted = faults ? corrupt_depth(out.depth, *faults) : 0;
+  out.readings_rejected = reject_out_of_range(out.depth, s_.kinect.noise.min_range_m, s_.kinect.noise.max_range_m);
   out.times.noise = seconds_since(t0);
 
   // Hole filling. A filled pixel's true body is the one its ray meets in the clean render when
@@ -199,7 +201,15 @@ void FramePipeline::process(sim::World& world, Rng& rng, FrameResult& out) {
   TouchError touch{s_.touch_sigma_m, s_.touch_yaw_sigma_deg * M_PI / 180.0};
   if (!T_base_marker_measured_) T_base_marker_measured_ = measured_marker_pose_base(m, d, touch, rng);
   const Iso3 T_base_marker = *T_base_marker_measured_;
-  if (!s_.ground_truth && registration_) {
+  out.marker_hidden = faults && faults->marker_hidden;
+  if (out.marker_hidden && registration_) {
+    // Not seen in this frame: the last good registration is held (and the frame flagged).
+    out.marker_found = false;
+    out.T_base_cam_est = registration_->T_base_cam;
+  } else if (out.marker_hidden) {
+    out.marker_found = false;
+    out.T_base_cam_est = out.T_base_cam_true;
+  } else if (!s_.ground_truth && registration_) {
     // The camera is registered once, as in the papers' set-up; later frames reuse it.
     out.marker_found = registration_->marker_found;
     out.T_base_cam_est = registration_->T_base_cam;
@@ -214,7 +224,8 @@ void FramePipeline::process(sim::World& world, Rng& rng, FrameResult& out) {
     }
     registration_ = Registration{out.marker_found, out.T_base_cam_est};
   }
-  if (!out.marker_found) out.warning = "marker not detected: the cloud is registered with the true camera pose";
+  if (out.marker_hidden) out.warning = "marker not visible: the registration of the last good frame is held";
+  else if (!out.marker_found) out.warning = "marker not detected: the cloud is registered with the true camera pose";
   out.registration_error = cloud::pose_error(out.T_base_cam_est, out.T_base_cam_true);
   out.times.registration = seconds_since(t0);
 

@@ -16,6 +16,7 @@
 #include "cloud/organized_cloud.hpp"
 #include "cloud/self_filter.hpp"
 #include "core/config.hpp"
+#include "sensor/depth_faults.hpp"
 #include "sensor/ground_truth.hpp"
 #include "sensor/kinect_noise.hpp"
 #include "sensor/renderer.hpp"
@@ -132,6 +133,10 @@ struct FrameResult {
   std::size_t robot_points_left = 0;       // true arm points left after the applied self-filter
   std::string warning;
   StageTimes times;
+  // Injected faults (depth_faults.hpp): pixels the fault changed, readings rejected as not
+  // finite or out of the sensor's range, and whether the marker was hidden (registration held).
+  std::size_t pixels_corrupted = 0, readings_rejected = 0;
+  bool marker_hidden = false;
 };
 
 // Renders and processes frames of one world; owns the renderer (and its GL context).
@@ -143,7 +148,8 @@ class FramePipeline {
 
   // Processes the world's current state (kinematics must be up to date). `rng` drives the
   // noise and, on the first frame, the touch measurement error (the marker is measured once).
-  void process(sim::World& world, Rng& rng, FrameResult& out);
+  // `faults` (optional) corrupts the frame's depth and hides the marker (depth_faults.hpp).
+  void process(sim::World& world, Rng& rng, FrameResult& out, const FrameFaults* faults = nullptr);
   // Takes over another pipeline's marker touch measurement and camera registration (a second
   // pipeline of the same camera, e.g. another frame in flight, must not measure them again).
   void adopt_registration(const FramePipeline& other) {

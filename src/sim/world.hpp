@@ -54,6 +54,7 @@ class World {
   ~World();
 
   const mjModel* model() const { return m_; }
+  mjModel* mutable_model() { return m_; }  // this world's own copy (injected faults change limits)
   mjData* data() { return d_; }
   const mjData* data() const { return d_; }
   const ArmIndex& arm() const { return arm_; }

@@ -52,7 +52,7 @@ std::vector<CheckLine> check_expectations(const std::string& expect_yaml, const 
     const double v = it->second;
     CheckLine line;
     line.metric = key;
-    const bool is_bool = key == "reached";
+    const bool is_bool = key == "reached" || key == "physics_failure";
     line.measured = is_bool ? (v > 0.5 ? "true" : "false") : fmt(v);
     // A metric that was never measured (time to target when not reached) fails every bound.
     const bool measured = std::isfinite(v) && !(key.find("time_to_target") != std::string::npos && v < 0);

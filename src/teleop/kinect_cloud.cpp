@@ -25,27 +25,35 @@ KinectCloud::~KinectCloud() {
     if (f.valid()) f.wait();
 }
 
-void KinectCloud::begin(const sim::World& world, const Vec3& goal) {
+void KinectCloud::begin(const sim::World& world, const Vec3& goal, const sensor::FrameFaults* faults) {
   if (in_flight_.size() >= workers_.size()) throw RuntimeError("camera: every worker has a frame in flight");
   Worker& w = workers_[next_];
   next_ = (next_ + 1) % workers_.size();
   w.snapshot->set_state(world.state());  // the same state, kinematics recomputed in the copy
   const std::uint64_t frame_seed = rng_();
+  const sensor::FrameFaults ff = faults ? *faults : sensor::FrameFaults{};
   if (concurrent_) {
-    in_flight_.push_back(std::async(std::launch::async, [this, &w, frame_seed, goal] { return process(w, frame_seed, goal); }));
+    in_flight_.push_back(std::async(std::launch::async, [this, &w, frame_seed, goal, ff] { return process(w, frame_seed, goal, ff); }));
   } else {
     std::promise<Frame> done;
-    done.set_value(process(w, frame_seed, goal));
+    done.set_value(process(w, frame_seed, goal, ff));
     in_flight_.push_back(done.get_future());
   }
 }
 
-std::string KinectCloud::collect(SceneCloud& out) {
+std::string KinectCloud::collect(SceneCloud& out, FrameStats* stats) {
   Frame f = in_flight_.front().get();  // rethrows what the frame threw
   in_flight_.pop_front();
   memory_.apply(f.cloud, f.pixel);
   out = std::move(f.cloud);
+  if (stats) *stats = f.stats;
   return f.warning;
+}
+
+void KinectCloud::discard(FrameStats* stats) {
+  Frame f = in_flight_.front().get();
+  in_flight_.pop_front();
+  if (stats) *stats = f.stats;
 }
 
 std::string KinectCloud::capture(sim::World& world, const Vec3& goal, SceneCloud& out) {
@@ -59,12 +67,15 @@ std::string KinectCloud::capture(sim::World& world, const Vec3& goal, SceneCloud
   return warning;
 }
 
-KinectCloud::Frame KinectCloud::process(Worker& w, std::uint64_t frame_seed, const Vec3& goal) {
+KinectCloud::Frame KinectCloud::process(Worker& w, std::uint64_t frame_seed, const Vec3& goal,
+                                        const sensor::FrameFaults& faults) {
   sensor::FrameResult frame;
   Rng rng = make_rng(frame_seed);
-  w.pipeline->process(*w.snapshot, rng, frame);
+  const bool any = faults.depth != sensor::FrameFaults::Depth::kNone || faults.marker_hidden;
+  w.pipeline->process(*w.snapshot, rng, frame, any ? &faults : nullptr);
   Frame f;
   f.warning = frame.warning;
+  f.stats = FrameStats{frame.points_valid, frame.pixels_corrupted, frame.readings_rejected, frame.marker_hidden};
   SceneCloud& out = f.cloud;
   out.cloud = std::move(frame.cloud);
   out.clusters = std::move(frame.clusters);

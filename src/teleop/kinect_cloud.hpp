@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "core/rng.hpp"
+#include "sensor/depth_faults.hpp"
 #include "teleop/occlusion_memory.hpp"
 #include "teleop/scene_cloud.hpp"
 
@@ -26,6 +27,14 @@ class FramePipeline;
 }
 
 namespace pcavr::teleop {
+
+// What an injected fault did to one frame (FrameResult's counts), for the fault records.
+struct FrameStats {
+  std::size_t points_valid = 0;      // pixels with a depth reading after the faults
+  std::size_t pixels_corrupted = 0;  // pixels a depth fault changed
+  std::size_t readings_rejected = 0;  // not finite or out of range: made holes
+  bool marker_hidden = false;        // registration held from the last good frame
+};
 
 class KinectCloud {
  public:
@@ -38,22 +47,27 @@ class KinectCloud {
   // warning ("" when none).
   std::string capture(sim::World& world, const Vec3& goal_base_m, SceneCloud& out);
   // Starts a frame of the world's current state (kinematics up to date); at most `workers` in flight.
-  void begin(const sim::World& world, const Vec3& goal_base_m);
+  // `faults` (optional): what is injected into this frame (depth_faults.hpp).
+  void begin(const sim::World& world, const Vec3& goal_base_m, const sensor::FrameFaults* faults = nullptr);
   std::size_t in_flight() const { return in_flight_.size(); }
   // Waits for the oldest frame in flight and moves it into `out`; returns its warning.
-  std::string collect(SceneCloud& out);
+  std::string collect(SceneCloud& out, FrameStats* stats = nullptr);
+  // Waits for the oldest frame in flight and drops it: it never reaches the loop (nor the
+  // occlusion memory).
+  void discard(FrameStats* stats = nullptr);
 
  private:
   struct Frame {
     SceneCloud cloud;
     std::vector<std::uint32_t> pixel;  // of each cloud point
     std::string warning;
+    FrameStats stats;
   };
   struct Worker {
     std::unique_ptr<sim::World> snapshot;  // the worker's copy of the world
     std::unique_ptr<sensor::FramePipeline> pipeline;
   };
-  Frame process(Worker& w, std::uint64_t frame_seed, const Vec3& goal_base_m);
+  Frame process(Worker& w, std::uint64_t frame_seed, const Vec3& goal_base_m, const sensor::FrameFaults& faults);
 
   std::vector<Worker> workers_;
   Rng rng_;  // draws one seed per frame, in capture order

@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "teleop/constraints.hpp"
+#include "teleop/fault_stage.hpp"
 #include "teleop/master.hpp"
 #include "teleop/metrics.hpp"
 #include "teleop/recording.hpp"
@@ -49,6 +50,7 @@ struct LoopModel {
   SensingModel sensing;
   SlaveModel slave;
   RecordingModel recording;
+  FaultsModel faults;              // injected faults (faults.hpp); empty: none
 };
 
 struct LoopState {
@@ -62,6 +64,7 @@ struct LoopState {
   MetricsState metrics;
   RecordingState recording;
   TickRecord last;                 // the latest tick's signals (f_contact_N only when recorded)
+  FaultsState faults;              // what the faults did, the force health, MuJoCo's warnings
 };
 
 struct Loop {
@@ -82,6 +85,9 @@ struct RunResult {
   Vec3 goal_m = Vec3::Zero();      // the point to reach (base frame)
   Vec3 start_m = Vec3::Zero();
   cloud::DepthView view;           // the last camera frame's seen-free view (kinect source; else empty)
+  FaultsModel faults;              // the schedule, each fault's record and the force health
+  std::vector<FaultRecord> fault_records;
+  ForceHealth force_health;
 };
 
 // The run's result from the state after the last step (closes the video).

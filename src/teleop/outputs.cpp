@@ -132,6 +132,7 @@ Json metrics_json(const Scenario& sc, const RunResult& r) {
     events.push_back(ev);
   }
   j["collision_events"] = events;
+  if (!r.faults.empty()) add_faults_json(j, r.faults, r.fault_records, r.force_health);  // only with a faults: block
   Json versions = Json::object();
   versions["pcavr"] = PCAVR_VERSION;
   versions["mujoco"] = mj_versionString();

@@ -48,7 +48,9 @@ Scenario load_scenario(const std::string& path, const std::vector<std::string>& 
       else c.at(key).fail("unknown key '" + key + "' (known keys: preset, method, params)");
     }
   }
-  config::load_into(node, sc, {"constraints", "expect", "expect_kinect"});
+  config::load_into(node, sc, {"constraints", "expect", "expect_kinect", "faults"});
+  if (node.has("faults"))
+    sc.faults = parse_faults(node.at("faults"), sc.cloud.source == CloudSource::kKinect && !sc.cloud.static_cloud);
   // expect: bounds; on the synthetic Kinect, expect_kinect: replaces those it names (a stated
   // Kinect bound beside the scene cloud's, never a loosened scene bound).
   if (node.has("expect")) {

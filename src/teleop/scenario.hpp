@@ -14,6 +14,7 @@
 #include "operator/mapping.hpp"
 #include "operator/scripted_operator.hpp"
 #include "operator/simulated_operator.hpp"
+#include "teleop/faults.hpp"
 #include "teleop/scene_cloud.hpp"
 
 namespace pcavr::teleop {
@@ -147,6 +148,7 @@ struct Scenario {
   bool stop_when_done = true;            // end the run once the task is reached and dwelt
   double slave_max_lag_m = 0.002;        // the slave's path target waits while the arm is further behind
   std::string expect_yaml;               // the expect: block, kept as YAML text for `check`
+  FaultsModel faults;                    // the faults: block (faults.hpp), empty without one
 
   template <class V>
   void visit(V& v) {

@@ -16,6 +16,15 @@ foreach(f IN LISTS pcavr_scenarios)
   set_tests_properties(scenario.${name} scenario.${name}.kinect scenario.${name}.kinect_live PROPERTIES TIMEOUT 900)
   set_tests_properties(scenario.${name}.kinect_live PROPERTIES LABELS live_camera)
 endforeach()
+# Fault scenarios (issue 16, README "Faults"): one per fault kind, each short (3-5 s simulated);
+# pcavr check holds each to its expect: block (forces finite and within the device's ratings,
+# the fault recorded and what it did). Run in the Release and the sanitizer suites.
+file(GLOB pcavr_fault_scenarios CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/config/scenarios/faults/*.yaml)
+foreach(f IN LISTS pcavr_fault_scenarios)
+  get_filename_component(name ${f} NAME_WE)
+  add_test(NAME scenario.faults.${name} COMMAND pcavr check ${f} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(scenario.faults.${name} PROPERTIES TIMEOUT 900 LABELS faults)
+endforeach()
 target_compile_definitions(teleop_study_cli PRIVATE PCAVR_EXE="$<TARGET_FILE:pcavr>")
 target_include_directories(teleop_study_cli PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 add_dependencies(teleop_study_cli pcavr)

@@ -1,0 +1,30 @@
+#pragma once
+// Camera faults on the live Kinect path: the sensing stage's camera tick with the faults of the
+// schedule acting where a real camera fails. At capture (the frame captured during the fault):
+// depth all invalid, NaN or out-of-range bursts, the marker hidden. At delivery (the frame due
+// during the fault): dropped, frozen (the last delivered cloud delivered again) or late (held
+// delay_frames camera periods; when the fault ends the held frames, older than the newest, are
+// discarded). A delivered frame without a single valid depth reading is rejected: the
+// constraints keep the last good cloud. The first capture (t = 0) is never faulted: the loop
+// needs one cloud and one registration to start.
+#include <deque>
+#include <utility>
+#include <vector>
+
+#include "teleop/faults.hpp"
+#include "teleop/sensing.hpp"
+
+namespace pcavr::teleop {
+
+struct CameraFaultState {
+  std::deque<double> capture_s;    // capture time of each frame in flight (oldest first)
+  std::deque<std::pair<SceneCloud, std::size_t>> delayed;  // late frames held (with their valid readings), oldest first
+};
+
+// sensing_step() with the faults of `model` acting (records in `records`); returns true when a
+// cloud was delivered (the constraints re-index on it).
+bool faulted_sensing_step(const SensingModel& sensing, SensingState& s, const sim::World& world, long tick, double t_s,
+                          std::uint64_t seed, const FaultsModel& model, std::vector<FaultRecord>& records,
+                          CameraFaultState& cs);
+
+}  // namespace pcavr::teleop
