@@ -17,7 +17,8 @@ Vec3 device_link_hip(bool lost, DeviceLinkState& s, const Vec3& hip) {
 }
 
 Vec3 device_link_force(bool lost, DeviceLinkState& s, const Vec3& f_cmd, const Vec3& f_prev, double peak_N, double dt) {
-  const double step = peak_N * dt / kPacketLossRamp_s;
+  // A hair over the nominal slope, so that rounding never makes the ramp a tick longer.
+  const double step = peak_N * dt / kPacketLossRamp_s * (1 + 1e-9);
   const Vec3 prev = f_prev.allFinite() ? f_prev : Vec3::Zero();
   if (lost) {
     s.lost = true;

@@ -43,7 +43,7 @@ TEST(FaultsBlock, AValidListFillsInTheDefaults) {
 
 TEST(FaultsBlock, MalformedEntriesGiveOneClearMessageNamingTheKey) {
   EXPECT_NE(error_of("- {kind: camera_drop, start_s: 1, duration_s: 1, fraction: 0.5}").find("unknown key 'fraction'"), std::string::npos);
-  EXPECT_NE(error_of("- {kind: camera_drop, start_s: 1, duration_s: 1, fraction: 0.5}").find("faults"), std::string::npos);
+  EXPECT_NE(error_of("- {kind: camera_drop, start_s: 1, duration_s: 1, fraction: 0.5}").find("[0].fraction"), std::string::npos);
   EXPECT_NE(error_of("- {kind: smoke, start_s: 1, duration_s: 1}").find("'smoke' is not one of"), std::string::npos);
   EXPECT_NE(error_of("- {start_s: 1, duration_s: 1}").find("missing kind"), std::string::npos);
   EXPECT_NE(error_of("- {kind: camera_drop, start_s: 1}").find("missing duration_s"), std::string::npos);
@@ -71,7 +71,7 @@ TEST(FaultsBlock, AScenarioNamesTheFileInItsMessage) {
 }
 
 TEST(DevicePacketLoss, TheForceDecaysToZeroWithinTheRampWithoutJumps) {
-  const double peak = 3.3, dt = 0.001, max_step = peak * dt / kPacketLossRamp_s;
+  const double peak = 3.3, dt = 0.001, max_step = peak * dt / kPacketLossRamp_s * (1 + 1e-9);
   DeviceLinkState s;
   Vec3 f(2.5, -2.0, 0.8);  // above the peak: the worst start there is (norm 3.3)
   f *= peak / f.norm();
@@ -127,7 +127,8 @@ TEST(DepthFaults, ABurstHitsTheSeededShareOfThePixels) {
   EXPECT_NEAR(static_cast<double>(n), 3000, 200);
   EXPECT_EQ(sensor::corrupt_depth(d2, f), n);  // the same pixels again
   f.depth = sensor::FrameFaults::Depth::kAllInvalid;
-  EXPECT_EQ(sensor::corrupt_depth(d2, f), 10000 - n);
+  EXPECT_EQ(sensor::corrupt_depth(d2, f), 10000u);  // NaN pixels are changed too
+  EXPECT_EQ(sensor::corrupt_depth(d2, f), 0u);
 }
 
 // A model whose contact buffer holds one contact: four boxes on a plane overflow it.
@@ -177,7 +178,7 @@ RunResult run_fault(const std::string& file, const std::vector<std::string>& set
 
 TEST(FaultsInTheLoop, PacketLossRampsTheRenderedForceToZeroAndRecordsIt) {
   const RunResult r = run_fault("config/scenarios/faults/device_packet_loss.yaml");
-  const double peak = 3.3, step = peak * 0.001 / kPacketLossRamp_s;
+  const double peak = 3.3, step = peak * 0.001 / kPacketLossRamp_s * (1 + 1e-9);
   bool zero = false;
   for (std::size_t k = 1; k < r.trajectory.size(); ++k) {
     const auto& row = r.trajectory[k];
