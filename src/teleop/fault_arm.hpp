@@ -10,7 +10,9 @@
 // restarts at the arm's state (as a servo drive's following-error stop), so the torque stays
 // bounded and a released arm moves on at the controller's speed limits instead of snapping to a
 // reference that ran ahead. The proxy-slave gap is then bounded by the route the operator
-// commands (the device workspace) and reported per fault.
+// commands (the device workspace) and reported per fault. The loop applies it in runs with a
+// faults: block only: an arm pushed against an obstacle in Environment I trips it too, and runs
+// without faults stay as they were.
 #include <vector>
 
 #include "sim/rig.hpp"

@@ -100,7 +100,7 @@ void step(const LoopModel& m, LoopState& s) {
   out.f_device_N = faults_force(m.faults, s.faults, t, out.f_device_N, s.last.f_device_N, m.master.device.peak_force_N, m.dt_s);
   out.f_device_N = command_force(m.master, s.master, out.f_device_N);  // what the device renders
   double following_error_m = 0;
-  const bool guard_restarted = guard_following_error(*s.slave.rig, &following_error_m);
+  const bool guard_restarted = !m.faults.empty() && guard_following_error(*s.slave.rig, &following_error_m);
   const SlaveOutput slave = slave_end(m.slave, s.slave, out.proxy_m);
   faults_end_tick(m.faults, s.faults, world, t, out.f_device_N, m.master.device.peak_force_N, out.proxy_m, ree, following_error_m, guard_restarted);
   s.task->observe(t, ree, out.proxy_m, rendering);
