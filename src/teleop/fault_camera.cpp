@@ -75,31 +75,30 @@ bool faulted_sensing_step(const SensingModel& model, SensingState& s, const sim:
       }
     } else {
       SceneCloud frame;
-      s.camera->collect(frame, &st);
+      const bool valid = s.camera->collect_valid(frame, &st);
       record_capture(m, r, t_capture, st);
       const int late = active_index(m, FaultKind::kCameraLate, t);
-      if (late >= 0) {
-        cs.delayed.emplace_back(std::move(frame), st.points_valid);
+      if (!valid) {
+        // Not an observation of the world: the constraints keep the last good cloud.
+        for (std::size_t i = 0; i < m.faults.size(); ++i)
+          if (m.faults[i].kind == FaultKind::kCameraInvalid && fault_active(m.faults[i], t_capture)) r[i].add("frames_rejected");
+      } else if (late >= 0) {
+        cs.delayed.push_back(std::move(frame));
         credit(r, late, "frames_delayed");
         if (cs.delayed.size() > static_cast<std::size_t>(m.faults[static_cast<std::size_t>(late)].params.at("delay_frames"))) {
-          frame = std::move(cs.delayed.front().first);
-          st.points_valid = cs.delayed.front().second;
+          frame = std::move(cs.delayed.front());
           cs.delayed.pop_front();
           delivered = true;
         }
       } else {
         // The fault is over: held frames are older than this one and are discarded.
-        for (std::size_t i = 0; i < m.faults.size() && !cs.delayed.empty(); ++i)
-          if (m.faults[i].kind == FaultKind::kCameraLate && t >= m.faults[i].start_s)
+        for (std::size_t i = m.faults.size(); i-- > 0 && !cs.delayed.empty();)
+          if (m.faults[i].kind == FaultKind::kCameraLate && t >= m.faults[i].start_s) {
             r[i].add("frames_skipped", static_cast<double>(cs.delayed.size()));
+            break;
+          }
         cs.delayed.clear();
         delivered = true;
-      }
-      if (delivered && st.points_valid == 0) {
-        // Not an observation of the world: the constraints keep the last good cloud.
-        delivered = false;
-        for (std::size_t i = 0; i < m.faults.size(); ++i)
-          if (m.faults[i].kind == FaultKind::kCameraInvalid && fault_active(m.faults[i], t_capture)) r[i].add("frames_rejected");
       }
       if (delivered) s.cloud = std::move(frame);
     }

@@ -4,11 +4,10 @@
 // depth all invalid, NaN or out-of-range bursts, the marker hidden. At delivery (the frame due
 // during the fault): dropped, frozen (the last delivered cloud delivered again) or late (held
 // delay_frames camera periods; when the fault ends the held frames, older than the newest, are
-// discarded). A delivered frame without a single valid depth reading is rejected: the
-// constraints keep the last good cloud. The first capture (t = 0) is never faulted: the loop
+// discarded). A frame without a single valid depth reading is rejected (neither delivered nor
+// passed to the occlusion memory): the constraints keep the last good cloud. The first capture (t = 0) is never faulted: the loop
 // needs one cloud and one registration to start.
 #include <deque>
-#include <utility>
 #include <vector>
 
 #include "teleop/faults.hpp"
@@ -18,7 +17,7 @@ namespace pcavr::teleop {
 
 struct CameraFaultState {
   std::deque<double> capture_s;    // capture time of each frame in flight (oldest first)
-  std::deque<std::pair<SceneCloud, std::size_t>> delayed;  // late frames held (with their valid readings), oldest first
+  std::deque<SceneCloud> delayed;  // late frames held, oldest first
 };
 
 // sensing_step() with the faults of `model` acting (records in `records`); returns true when a

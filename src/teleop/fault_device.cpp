@@ -27,7 +27,9 @@ Vec3 device_link_force(bool lost, DeviceLinkState& s, const Vec3& f_cmd, const V
   if (s.lost) s.recovering = true;
   s.lost = false;
   if (!s.recovering) return f_cmd;
-  const Vec3 cmd = f_cmd.allFinite() ? f_cmd : Vec3::Zero();
+  // The slew aims at what the device can render of the command (at most its peak force).
+  Vec3 cmd = f_cmd.allFinite() ? f_cmd : Vec3::Zero();
+  if (cmd.norm() > peak_N) cmd *= peak_N / cmd.norm();
   const Vec3 f = towards(prev, cmd, step);
   if (f == cmd) s.recovering = false;
   return f;

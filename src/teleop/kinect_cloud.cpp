@@ -50,6 +50,16 @@ std::string KinectCloud::collect(SceneCloud& out, FrameStats* stats) {
   return f.warning;
 }
 
+bool KinectCloud::collect_valid(SceneCloud& out, FrameStats* stats) {
+  Frame f = in_flight_.front().get();
+  in_flight_.pop_front();
+  if (stats) *stats = f.stats;
+  if (f.stats.points_valid == 0) return false;
+  memory_.apply(f.cloud, f.pixel);
+  out = std::move(f.cloud);
+  return true;
+}
+
 void KinectCloud::discard(FrameStats* stats) {
   Frame f = in_flight_.front().get();
   in_flight_.pop_front();

@@ -52,6 +52,10 @@ class KinectCloud {
   std::size_t in_flight() const { return in_flight_.size(); }
   // Waits for the oldest frame in flight and moves it into `out`; returns its warning.
   std::string collect(SceneCloud& out, FrameStats* stats = nullptr);
+  // collect() for a frame with at least one valid depth reading; a frame without one (a failed
+  // sensor, not an observation) is dropped without touching `out` or the occlusion memory, and
+  // false returned.
+  bool collect_valid(SceneCloud& out, FrameStats* stats = nullptr);
   // Waits for the oldest frame in flight and drops it: it never reaches the loop (nor the
   // occlusion memory).
   void discard(FrameStats* stats = nullptr);

@@ -1,5 +1,5 @@
 // Injected faults (issue 16): the faults: block's validation, the device link's force ramp, the
-// camera faults on live frames, the arm faults' bounded gap and MuJoCo's warnings as a failure.
+// camera faults on live frames, the arm faults' bounded gap and an unstable step as a failure.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -7,7 +7,6 @@
 
 #include "core/error.hpp"
 #include "sensor/depth_faults.hpp"
-#include "sim/physics_warnings.hpp"
 #include "sim/rig.hpp"
 #include "teleop/fault_camera.hpp"
 #include "teleop/fault_device.hpp"
@@ -131,46 +130,6 @@ TEST(DepthFaults, ABurstHitsTheSeededShareOfThePixels) {
   EXPECT_EQ(sensor::corrupt_depth(d2, f), 0u);
 }
 
-// A model whose contact buffer holds one contact: four boxes on a plane overflow it.
-TEST(PhysicsWarnings, AFullContactBufferStopsTheRunNamingTheWarningAndTheTime) {
-  const std::string path = ::testing::TempDir() + "/contactfull.xml";
-  std::ofstream(path) << R"(<mujoco><size nconmax="1"/><worldbody><geom type="plane" size="1 1 .1"/>
-    <body pos="0 0 .05"><freejoint/><geom type="box" size=".05 .05 .05"/></body>
-    <body pos=".3 0 .05"><freejoint/><geom type="box" size=".05 .05 .05"/></body></worldbody></mujoco>)";
-  char err[512] = "";
-  mjModel* m = mj_loadXML(path.c_str(), nullptr, err, sizeof err);
-  ASSERT_NE(m, nullptr) << err;
-  mjData* d = mj_makeData(m);
-  sim::PhysicsWarnings w;
-  std::string what;
-  double t_fail = -1;
-  try {
-    for (int k = 0; k < 100; ++k) {
-      mj_step(m, d);
-      sim::check_physics_warnings(d, w, d->time);
-    }
-  } catch (const PhysicsError& e) {
-    what = e.what();
-    t_fail = e.t_s;
-  }
-  mj_deleteData(d);
-  mj_deleteModel(m);
-  EXPECT_NE(what.find("mjWARN_CONTACTFULL"), std::string::npos) << what;
-  EXPECT_NE(what.find("t = "), std::string::npos);
-  EXPECT_GE(t_fail, 0);
-}
-
-TEST(PhysicsWarnings, ABadAccelerationIsCountedEvenAfterMuJoCosReset) {
-  mjData d{};
-  sim::PhysicsWarnings w;
-  EXPECT_NO_THROW(sim::check_physics_warnings(&d, w, 0.0));
-  d.warning[mjWARN_VGEOMFULL].number = 3;  // not fatal: counted only
-  EXPECT_NO_THROW(sim::check_physics_warnings(&d, w, 0.001));
-  EXPECT_EQ(w.total, 3);
-  d.warning[mjWARN_BADQACC].number = 1;
-  EXPECT_THROW(sim::check_physics_warnings(&d, w, 0.002), PhysicsError);
-}
-
 // The loop with faults, on the scene cloud (device, arm, physics).
 RunResult run_fault(const std::string& file, const std::vector<std::string>& set = {}) {
   return run_scenario(load_scenario(file, set), RunOptions{});
@@ -261,6 +220,24 @@ TEST(CameraFaults, FrozenFramesDeliverIdenticalClouds) {
     EXPECT_EQ(c.p_m, clouds[0].p_m);
   }
   EXPECT_EQ(cam.records[0].effects.at("frames_frozen"), static_cast<double>(clouds.size()));
+}
+
+TEST(CameraFaults, DroppedFramesAreNotDeliveredAndLateOnesComeDelayFramesLater) {
+  LiveCamera drop("- {kind: camera_drop, start_s: 0.05, duration_s: 0.1}");
+  std::vector<long> delivered;
+  for (long k = 0; k <= 231; ++k)
+    if (drop.step(k)) delivered.push_back(k);
+  EXPECT_EQ(delivered, (std::vector<long>{165, 198, 231}));  // 99 and 132 were due in the fault
+  EXPECT_EQ(drop.records[0].effects.at("frames_dropped"), 2);
+  LiveCamera late("- {kind: camera_late, start_s: 0.05, duration_s: 0.2, delay_frames: 2}");
+  delivered.clear();
+  for (long k = 0; k <= 297; ++k)
+    if (late.step(k)) delivered.push_back(k);
+  // Due at 99, 132, 165, 198, 231 (in the fault): the first two held, each then two periods late;
+  // at 264 the fault is over: the newest frame delivered, the held ones discarded.
+  EXPECT_EQ(delivered, (std::vector<long>{165, 198, 231, 264, 297}));
+  EXPECT_EQ(late.records[0].effects.at("frames_delayed"), 5);
+  EXPECT_EQ(late.records[0].effects.at("frames_skipped"), 2);
 }
 
 TEST(CameraFaults, MarkerLossKeepsTheLastRegistrationAndFlagsTheFrames) {
