@@ -11,6 +11,7 @@ TEST(Cli, HelpListsCommandsAndDocumentsExitCodes) {
   EXPECT_NE(r.out.find("sim"), std::string::npos);
   EXPECT_NE(r.out.find("exit codes"), std::string::npos);
   EXPECT_NE(r.out.find("2  bad input"), std::string::npos);
+  EXPECT_NE(r.out.find("4  the physics failed"), std::string::npos);
 }
 
 TEST(Cli, SimPrintsStepsSpeedAndCollisions) {
@@ -45,6 +46,22 @@ TEST(Cli, BadOptionsExitWith2) {
   EXPECT_EQ(run_pcavr("sim scenes/workcell.xml --frobnicate").exit_code, 2);
   EXPECT_EQ(run_pcavr("nosuchcommand").exit_code, 2);
   EXPECT_EQ(run_pcavr("sim scenes/workcell.xml --path tests/app/data/bad_path.csv").exit_code, 2);
+}
+
+TEST(Cli, AMuJoCoWarningStopsTheRunWithExitCode4NamingTheWarningAndTheTime) {
+  const CliResult r = run_pcavr("run config/scenarios/faults/physics_instability.yaml --out " + ::testing::TempDir() +
+                                "/physics_fail --no-plots");
+  EXPECT_EQ(r.exit_code, 4) << r.out;
+  EXPECT_NE(r.out.find("mjWARN_BADQACC"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("t = 1 s"), std::string::npos) << r.out;
+}
+
+TEST(Cli, AMalformedFaultsBlockExitsWith2NamingFileAndKey) {
+  const CliResult r = run_pcavr("run config/scenarios/faults/device_packet_loss.yaml --out " + ::testing::TempDir() +
+                                "/bad_faults --no-plots --set 'faults=[{kind: device_packet_loss, start_s: 1, duration_s: -1}]'");
+  EXPECT_EQ(r.exit_code, 2) << r.out;
+  EXPECT_NE(r.out.find("device_packet_loss.yaml"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("faults[0].duration_s"), std::string::npos) << r.out;
 }
 
 }  // namespace
