@@ -81,8 +81,19 @@ Vec3 faults_force(const FaultsModel& m, FaultsState& s, double t, const Vec3& f_
   return f;
 }
 
+bool faults_sensing_step(const FaultsModel& m, FaultsState& s, const SensingModel& sensing, SensingState& ss,
+                         const sim::World& world, long tick, double t, int seed) {
+  if (m.empty()) return sensing_step(sensing, ss, world, tick);
+  return faulted_sensing_step(sensing, ss, world, tick, t, static_cast<std::uint64_t>(seed), m, s.records, s.camera);
+}
+
+void faults_before_slave_end(const FaultsModel& m, FaultsState& s, sim::Rig& rig) {
+  if (m.empty()) return;
+  s.guard_restarted = guard_following_error(rig, &s.following_error_m);
+}
+
 void faults_end_tick(const FaultsModel& m, FaultsState& s, const sim::World& world, double t, const Vec3& f, double peak_N,
-                     const Vec3& proxy, const Vec3& ree, double following_error_m, bool guard_restarted) {
+                     const Vec3& proxy, const Vec3& ree) {
   sim::check_physics_warnings(world.data(), s.physics, t);
   ForceHealth& h = s.health;
   if (!f.allFinite()) {
@@ -100,8 +111,8 @@ void faults_end_tick(const FaultsModel& m, FaultsState& s, const sim::World& wor
     const FaultSpec& fs = m.faults[i];
     if ((fs.kind != FaultKind::kJointTorqueLimit && fs.kind != FaultKind::kArmStall) || !fault_active(fs, t)) continue;
     s.records[i].max("max_proxy_slave_gap_m", (proxy - ree).norm());
-    s.records[i].max("max_following_error_m", following_error_m);
-    if (guard_restarted) s.records[i].add("guard_restarts");
+    s.records[i].max("max_following_error_m", s.following_error_m);
+    if (s.guard_restarted) s.records[i].add("guard_restarts");
   }
 }
 

@@ -21,6 +21,8 @@ struct FaultsState {
   CameraFaultState camera;
   ArmFaultState arm;
   sim::PhysicsWarnings physics;
+  double following_error_m = 0;  // this tick's, before the guard
+  bool guard_restarted = false;
 };
 
 // One record per fault, each with its kind's effects at 0 (so expect: can name them).
@@ -32,11 +34,15 @@ void faults_begin_tick(const FaultsModel& model, FaultsState& s, sim::Rig& rig, 
 Vec3 faults_hip(const FaultsModel& model, FaultsState& s, double t_s, const Vec3& hip_base_m);
 Vec3 faults_force(const FaultsModel& model, FaultsState& s, double t_s, const Vec3& f_cmd_N, const Vec3& f_prev_N,
                   double peak_force_N, double dt_s);
+// The camera tick: sensing_step() without faults, faulted_sensing_step() with them.
+bool faults_sensing_step(const FaultsModel& model, FaultsState& s, const SensingModel& sensing, SensingState& ss,
+                         const sim::World& world, long tick, double t_s, int seed);
+// Before slave_end (faults only): the following-error guard (fault_arm.hpp).
+void faults_before_slave_end(const FaultsModel& model, FaultsState& s, sim::Rig& rig);
 // End of a tick (after the physics step): MuJoCo's warnings (PhysicsError when fatal), the force
 // health (RuntimeError when the device force is not finite or above the peak rating: the device
 // model must have limited it), the proxy-slave gap during arm faults, the guard's restarts.
 void faults_end_tick(const FaultsModel& model, FaultsState& s, const sim::World& world, double t_s, const Vec3& f_device_N,
-                     double peak_force_N, const Vec3& proxy_base_m, const Vec3& ree_base_m, double following_error_m,
-                     bool guard_restarted);
+                     double peak_force_N, const Vec3& proxy_base_m, const Vec3& ree_base_m);
 
 }  // namespace pcavr::teleop

@@ -73,9 +73,9 @@ Loop make_loop(const Scenario& sc, const RunOptions& opt) {
               make_slave_state(sc, std::move(rig)),
               std::move(metrics),
               std::move(recording),
-              last};
+              last,
+              make_faults_state(sc.faults)};
   m.faults = sc.faults;
-  s.faults = make_faults_state(m.faults);
   return Loop{std::move(m), std::move(s)};
 }
 
@@ -93,16 +93,14 @@ void step(const LoopModel& m, LoopState& s) {
   master.hip_base_m = faults_hip(m.faults, s.faults, t, master.hip_base_m);  // a lost packet holds the HIP
   haptics::TickOutput out = constraints_step(m.constraints, s.constraints, master.hip_base_m);
   const Vec3 ree = slave_begin(s.slave);
-  const bool delivered = m.faults.empty() ? sensing_step(m.sensing, s.sensing, world, s.tick)
-                                          : faulted_sensing_step(m.sensing, s.sensing, world, s.tick, t, static_cast<std::uint64_t>(m.scenario.seed), m.faults, s.faults.records, s.faults.camera);
-  if (delivered) update_constraints(s.constraints, s.sensing.cloud);
+  if (faults_sensing_step(m.faults, s.faults, m.sensing, s.sensing, world, s.tick, t, m.scenario.seed))  // sensing_step without faults
+    update_constraints(s.constraints, s.sensing.cloud);
   const bool rendering = s.task->render_contact(world, master.hip_base_m, out);
   out.f_device_N = faults_force(m.faults, s.faults, t, out.f_device_N, s.last.f_device_N, m.master.device.peak_force_N, m.dt_s);
   out.f_device_N = command_force(m.master, s.master, out.f_device_N);  // what the device renders
-  double following_error_m = 0;
-  const bool guard_restarted = !m.faults.empty() && guard_following_error(*s.slave.rig, &following_error_m);
+  faults_before_slave_end(m.faults, s.faults, *s.slave.rig);  // the following-error guard
   const SlaveOutput slave = slave_end(m.slave, s.slave, out.proxy_m);
-  faults_end_tick(m.faults, s.faults, world, t, out.f_device_N, m.master.device.peak_force_N, out.proxy_m, ree, following_error_m, guard_restarted);
+  faults_end_tick(m.faults, s.faults, world, t, out.f_device_N, m.master.device.peak_force_N, out.proxy_m, ree);
   s.task->observe(t, ree, out.proxy_m, rendering);
   metrics_step(s.metrics, {ree, out.proxy_m, slave.target_m, out.f_device_N, s.constraints.tick.device.guidance_N, rendering});
   s.last = TickRecord{t, master.hip_base_m, out.proxy_m, ree, out.f_regional_N, out.f_attractive_N, out.f_repulsive_N,

@@ -145,7 +145,9 @@ TEST(FaultsInTheLoop, PacketLossRampsTheRenderedForceToZeroAndRecordsIt) {
     EXPECT_LE(row.f_device_N.norm(), peak + 1e-9);
     if (row.t_s >= 2.2 - 1e-9 && row.t_s < 2.5 - 1e-9) {
       EXPECT_LE((row.f_device_N - r.trajectory[k - 1].f_device_N).norm(), step * (1 + 1e-9)) << row.t_s;
-      if (row.t_s >= 2.2 + kPacketLossRamp_s - 1e-9) EXPECT_EQ(row.f_device_N.norm(), 0.0) << row.t_s;
+      if (row.t_s >= 2.2 + kPacketLossRamp_s - 1e-9) {
+        EXPECT_EQ(row.f_device_N.norm(), 0.0) << row.t_s;
+      }
       if (row.f_device_N.norm() == 0) zero = true;
     }
   }
