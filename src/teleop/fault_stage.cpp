@@ -94,7 +94,15 @@ void faults_before_slave_end(const FaultsModel& m, FaultsState& s, sim::Rig& rig
 
 void faults_end_tick(const FaultsModel& m, FaultsState& s, const sim::World& world, double t, const Vec3& f, double peak_N,
                      const Vec3& proxy, const Vec3& ree) {
-  sim::check_physics_warnings(world.data(), s.physics, t);
+  try {
+    sim::check_physics_warnings(world.data(), s.physics, t);
+  } catch (const PhysicsError& e) {
+    std::string active;
+    for (const auto& f : m.faults)
+      if (fault_active(f, t)) active += (active.empty() ? "" : ", ") + std::string(config::name_of(f.kind));
+    if (active.empty()) throw;
+    throw PhysicsError(std::string(e.what()) + " (injected faults active: " + active + ")", e.t_s);
+  }
   ForceHealth& h = s.health;
   if (!f.allFinite()) {
     ++h.nonfinite;
