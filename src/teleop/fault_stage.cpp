@@ -104,6 +104,7 @@ void faults_end_tick(const FaultsModel& m, FaultsState& s, const sim::World& wor
     throw PhysicsError(std::string(e.what()) + " (injected faults active: " + active + ")", e.t_s);
   }
   ForceHealth& h = s.health;
+  h.physics_warnings = s.physics.total;
   if (!f.allFinite()) {
     ++h.nonfinite;
     throw RuntimeError("the device force is not finite at t = " + format_double(t) + " s");

@@ -127,6 +127,7 @@ void add_faults_json(Json& out, const FaultsModel& model, const std::vector<Faul
   out["max_device_force_N"] = h.max_force_N;
   out["max_force_step_N"] = h.max_step_N;
   out["nonfinite_forces"] = h.nonfinite;
+  out["physics_warnings"] = h.physics_warnings;
 }
 
 std::map<std::string, double> fault_metric_values(const FaultsModel& model, const std::vector<FaultRecord>& records,
@@ -134,7 +135,8 @@ std::map<std::string, double> fault_metric_values(const FaultsModel& model, cons
   std::map<std::string, double> v{{"faults_recorded", 0.0},
                                   {"max_device_force_N", h.max_force_N},
                                   {"max_force_step_N", h.max_step_N},
-                                  {"nonfinite_forces", static_cast<double>(h.nonfinite)}};
+                                  {"nonfinite_forces", static_cast<double>(h.nonfinite)},
+                                  {"physics_warnings", static_cast<double>(h.physics_warnings)}};
   for (std::size_t i = 0; i < model.faults.size(); ++i) {
     if (records[i].ticks_active > 0) v["faults_recorded"] += 1;
     for (const auto& [k, x] : records[i].effects) {

@@ -81,12 +81,13 @@ struct ForceHealth {
   double max_step_N = 0;         // largest per-tick change of f_device
   long nonfinite = 0;            // ticks with a non-finite device force (must stay 0)
   Vec3 prev_N = Vec3::Zero();
+  long physics_warnings = 0;     // MuJoCo warnings of any type (a fatal one stops the run first)
 };
 
 // Marks the faults active at t in their records (first/last active, ticks).
 void mark_active(const FaultsModel& model, std::vector<FaultRecord>& records, double t_s);
 // Adds metrics.json's `faults` array and the force health beside it (max_device_force_N,
-// max_force_step_N, nonfinite_forces) to `j`.
+// max_force_step_N, nonfinite_forces, physics_warnings) to `j`.
 void add_faults_json(Json& j, const FaultsModel& model, const std::vector<FaultRecord>& records, const ForceHealth& health);
 // Metric values for `expect:` (faults_recorded, nonfinite_forces, max_force_step_N and the
 // effects summed over the faults, e.g. frames_dropped).
