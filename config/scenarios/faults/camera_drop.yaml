@@ -37,5 +37,6 @@ expect:
   max_force_N: {max: 3.3}
   max_device_force_N: {max: 3.3}
   nonfinite_forces: 0
+  physics_warnings: 0
   faults_recorded: 1
   frames_dropped: {min: 10}

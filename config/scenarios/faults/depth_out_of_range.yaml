@@ -37,6 +37,7 @@ expect:
   max_force_N: {max: 3.3}
   max_device_force_N: {max: 3.3}
   nonfinite_forces: 0
+  physics_warnings: 0
   faults_recorded: 1
   frames_corrupted: {min: 10}
   readings_rejected: {min: 500000}

@@ -36,6 +36,7 @@ expect:
   max_force_N: {max: 3.3}
   max_device_force_N: {max: 3.3}
   nonfinite_forces: 0
+  physics_warnings: 0
   faults_recorded: 1
   device_ticks_lost: 300
   max_force_decay_s: {max: 0.05}

@@ -36,5 +36,6 @@ expect:
   max_force_N: {max: 3.3}
   max_device_force_N: {max: 3.3}
   nonfinite_forces: 0
+  physics_warnings: 0
   faults_recorded: 1
   max_proxy_slave_gap_m: {max: 0.15}
