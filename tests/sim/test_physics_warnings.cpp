@@ -7,6 +7,7 @@
 
 #include "core/error.hpp"
 #include "sim/physics_warnings.hpp"
+#include "sim/world.hpp"
 
 namespace pcavr::sim {
 namespace {
@@ -17,6 +18,7 @@ TEST(PhysicsWarnings, AFullContactBufferStopsTheRunNamingTheWarningAndTheTime) {
   std::ofstream(path) << R"(<mujoco><size nconmax="1"/><worldbody><geom type="plane" size="1 1 .1"/>
     <body pos="0 0 .05"><freejoint/><geom type="box" size=".05 .05 .05"/></body>
     <body pos=".3 0 .05"><freejoint/><geom type="box" size=".05 .05 .05"/></body></worldbody></mujoco>)";
+  install_mujoco_handlers();  // MuJoCo's warning to stderr, not to MUJOCO_LOG.TXT
   char err[512] = "";
   mjModel* m = mj_loadXML(path.c_str(), nullptr, err, sizeof err);
   ASSERT_NE(m, nullptr) << err;
