@@ -31,7 +31,7 @@ namespace pcavr::teleop {
 // Camera frames from the slave's pipeline to the master: delay, jitter and loss as the channel
 // has them, plus bytes / bandwidth to send; a frame offered while the previous one is still being
 // sent is dropped, and one that arrives after a newer one is dropped too.
-struct FrameStats {
+struct FrameLinkStats {
   long offered = 0, dropped_busy = 0, lost = 0, delivered = 0, stale = 0;
   double max_delay_s = 0, sum_delay_s = 0;
 };
@@ -41,7 +41,7 @@ class FrameLink {
   FrameLink(const LinkSettings& s, double dt_s, std::uint64_t seed);
   void offer(long tick, SceneCloud&& frame);
   std::optional<SceneCloud> receive(long tick);
-  const FrameStats& stats() const { return stats_; }
+  const FrameLinkStats& stats() const { return stats_; }
 
  private:
   struct Pending {
@@ -56,7 +56,7 @@ class FrameLink {
   long busy_until_tick_ = 0;
   long next_seq_ = 0, last_seq_ = -1;
   std::vector<Pending> pending_;
-  FrameStats stats_;
+  FrameLinkStats stats_;
 };
 
 struct LinkModel {
@@ -69,7 +69,7 @@ struct LinkModel {
 // Per run: what the link did and what passivity control did.
 struct LinkMetrics {
   ChannelStats to_slave, to_master;
-  FrameStats frames;
+  FrameLinkStats frames;
   PortEnergy master_port, slave_port;        // slave units (J)
   double master_observer_min_J = 0;          // min over the run of E_in,slave(n-D) - E_out,master(n)
   double slave_observer_min_J = 0;           // min over the run of E_in,master(n-D) - E_out,slave(n)

@@ -75,7 +75,9 @@ Loop make_loop(const Scenario& sc, const RunOptions& opt) {
               make_link_state(m.link, static_cast<std::uint64_t>(sc.seed), m.start_m),
               std::move(metrics),
               std::move(recording),
-              last};
+              last,
+              make_faults_state(sc.faults)};
+  m.faults = sc.faults;
   return Loop{std::move(m), std::move(s)};
 }
 
@@ -83,7 +85,9 @@ SlaveSensed slave_sense(const LoopModel& m, LoopState& s, bool offer_frames) {
   sim::World& world = s.slave.rig->world();
   SlaveSensed out;
   out.ree_base_m = slave_begin(s.slave);
-  if (sensing_step(m.sensing, s.sensing, world, s.tick) && offer_frames) s.link.frames.offer(s.tick, std::move(s.sensing.frame));
+  const double t = static_cast<double>(s.tick) * m.dt_s;
+  if (faults_sensing_step(m.faults, s.faults, m.sensing, s.sensing, world, s.tick, t, m.scenario.seed) && offer_frames)
+    s.link.frames.offer(s.tick, std::move(s.sensing.frame));
   out.contact = s.task->sense(world);
   out.f_wrist_base_N = world.sensors_on() ? sim::wrist_contact_force_base_N(world) : Vec3::Zero();
   return out;
@@ -92,6 +96,9 @@ SlaveSensed slave_sense(const LoopModel& m, LoopState& s, bool offer_frames) {
 void end_tick(const LoopModel& m, LoopState& s, const TickEnd& e) {
   const double t = static_cast<double>(s.tick) * m.dt_s;
   const haptics::TickOutput& out = e.out;
+  // MuJoCo's warnings and the force's health, every tick; the faults' records.
+  faults_end_tick(m.faults, s.faults, s.slave.rig->world(), t, out.f_device_N, m.master.device.peak_force_N, out.proxy_m,
+                  e.ree_base_m);
   s.task->observe(t, e.ree_base_m, out.proxy_m, e.rendering);
   metrics_step(s.metrics, {e.ree_base_m, out.proxy_m, e.slave.target_m, out.f_device_N, s.constraints.tick.device.guidance_N,
                            e.rendering});
@@ -110,8 +117,10 @@ void step(const LoopModel& m, LoopState& s) {
   std::int32_t target_label = -1;
   for (const auto& c : s.sensing.cloud.clusters)
     if (c.is_target) target_label = c.label;
-  const MasterOutput master = master_step(
+  faults_begin_tick(m.faults, s.faults, *s.slave.rig, t);
+  MasterOutput master = master_step(
       m.master, s.master, {t, s.last.proxy_m, s.task->goal_m(), &s.sensing.cloud.cloud, target_label, s.last.f_device_N});
+  master.hip_base_m = faults_hip(m.faults, s.faults, t, master.hip_base_m);  // a lost packet holds the HIP
   haptics::TickOutput out = constraints_step(m.constraints, s.constraints, master.hip_base_m);
   // Slave side: state, camera, contact measurement -> link.
   const SlaveSensed sensed = slave_sense(m, s, true);
@@ -125,10 +134,14 @@ void step(const LoopModel& m, LoopState& s) {
   const FeedbackMsg& fb = master_receive(m.link, s.link, s.tick);
   const Vec3 f_reflected = reflected_force(m.link, s.link, s.tick, out.proxy_m);
   const bool rendering = s.task->render_contact(fb.contact, master.hip_base_m, f_reflected, out);
-  out.f_device_N = command_force(m.master, s.master, master_passivity(m.link, s.link, out.f_device_N, rendering));
+  const Vec3 f_passive_N = master_passivity(m.link, s.link, out.f_device_N, rendering);
+  out.f_device_N = command_force(  // what the device renders; a lost device packet ramps it to zero
+      m.master, s.master, faults_force(m.faults, s.faults, t, f_passive_N, s.last.f_device_N, m.master.device.peak_force_N, m.dt_s));
   master_send(m.link, s.link, s.tick, out.proxy_m, master.hip_base_m, out.f_device_N, rendering);
   // Slave side: the route as received -> the arm.
-  const SlaveOutput slave = slave_end(m.slave, s.slave, slave_route(m.link, s.link, s.tick, sensed.contact));
+  const Vec3 route_m = slave_route(m.link, s.link, s.tick, sensed.contact);
+  faults_before_slave_end(m.faults, s.faults, *s.slave.rig);  // the following-error guard
+  const SlaveOutput slave = slave_end(m.slave, s.slave, route_m);
   end_tick(m, s, {master.hip_base_m, out, sensed.ree_base_m, slave, rendering, master.done});
 }
 
@@ -161,6 +174,9 @@ RunResult finish_run(const LoopModel& m, LoopState& s, double wall_s) {
   r.metrics.link_drift_max_m = r.link.drift_max_m;
   r.metrics.link_drift_final_m = r.link.drift_final_m;
   r.metrics.press_speed_rms_m_per_s = r.link.press_speed_rms_m_per_s;
+  r.faults = m.faults;
+  r.fault_records = s.faults.records;
+  r.force_health = s.faults.health;
   return r;
 }
 

@@ -32,6 +32,7 @@
 
 #include "teleop/constraints.hpp"
 #include "teleop/link.hpp"
+#include "teleop/fault_stage.hpp"
 #include "teleop/master.hpp"
 #include "teleop/metrics.hpp"
 #include "teleop/recording.hpp"
@@ -63,6 +64,7 @@ struct LoopModel {
   SlaveModel slave;
   LinkModel link;
   RecordingModel recording;
+  FaultsModel faults;              // injected faults (faults.hpp); empty: none
 };
 
 struct LoopState {
@@ -77,6 +79,7 @@ struct LoopState {
   MetricsState metrics;
   RecordingState recording;
   TickRecord last;                 // the latest tick's signals (f_contact_N only when recorded)
+  FaultsState faults;              // what the faults did, the force health, MuJoCo's warnings
 };
 
 struct Loop {
@@ -124,6 +127,9 @@ struct RunResult {
   cloud::DepthView view;           // the last camera frame's seen-free view (kinect source; else empty)
   LinkMetrics link;                // what the link and passivity control did
   std::optional<UdpRunMetrics> udp;  // a run whose master was a UDP peer (teleop/udp_slave.hpp)
+  FaultsModel faults;              // the schedule, each fault's record and the force health
+  std::vector<FaultRecord> fault_records;
+  ForceHealth force_health;
 };
 
 // The run's result from the state after the last step (closes the video).
