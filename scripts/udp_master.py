@@ -91,21 +91,29 @@ def _finite(xs):
     return all(x == x and abs(x) != float("inf") for x in xs)
 
 
-def decode_feedback(data):
-    """(seq, feedback dict) of a valid feedback datagram, or (None, reason)."""
+def _header(data, kind_expected, size):
+    """(seq, t_s, None) when the header, length and checksum are valid, else (None, None, reason)."""
     if len(data) < HEADER.size + CRC.size:
-        return None, "short"
+        return None, None, "short"
     magic, version, kind, seq, t_s = HEADER.unpack_from(data, 0)
     if magic != MAGIC:
-        return None, "bad magic"
+        return None, None, "bad magic"
     if version != VERSION:
-        return None, "unsupported version"
-    if kind != TYPE_FEEDBACK:
-        return None, "wrong type"
-    if len(data) != FEEDBACK_BYTES:
-        return None, "bad length"
+        return None, None, "unsupported version"
+    if kind != kind_expected:
+        return None, None, "wrong type"
+    if len(data) != size:
+        return None, None, "bad length"
     if CRC.unpack_from(data, len(data) - CRC.size)[0] != crc32(data[:-CRC.size]):
-        return None, "bad checksum"
+        return None, None, "bad checksum"
+    return seq, t_s, None
+
+
+def decode_feedback(data):
+    """(seq, feedback dict) of a valid feedback datagram, or (None, reason)."""
+    seq, t_s, why = _header(data, TYPE_FEEDBACK, FEEDBACK_BYTES)
+    if why:
+        return None, why
     v = FEEDBACK_BODY.unpack_from(data, HEADER.size)
     numbers = (t_s,) + v[0:6] + (v[7],) + v[10:]
     if not _finite(numbers):
@@ -122,19 +130,9 @@ def decode_feedback(data):
 
 def decode_command(data):
     """(seq, command dict) of a valid command datagram, or (None, reason)."""
-    if len(data) < HEADER.size + CRC.size:
-        return None, "short"
-    magic, version, kind, seq, t_s = HEADER.unpack_from(data, 0)
-    if magic != MAGIC:
-        return None, "bad magic"
-    if version != VERSION:
-        return None, "unsupported version"
-    if kind != TYPE_COMMAND:
-        return None, "wrong type"
-    if len(data) != COMMAND_BYTES:
-        return None, "bad length"
-    if CRC.unpack_from(data, len(data) - CRC.size)[0] != crc32(data[:-CRC.size]):
-        return None, "bad checksum"
+    seq, t_s, why = _header(data, TYPE_COMMAND, COMMAND_BYTES)
+    if why:
+        return None, why
     v = COMMAND_BODY.unpack_from(data, HEADER.size)
     if not _finite((t_s,) + v):
         return None, "non-finite field"
