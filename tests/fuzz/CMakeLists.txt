@@ -72,7 +72,7 @@ function(pcavr_fuzz_target name)
 endfunction()
 
 pcavr_fuzz_target(pcd SOURCES cloud/pcd_io.cpp SEEDS tests/fuzz/seeds/pcd/* DICT pcd.dict)
-pcavr_fuzz_target(scenario SOURCES teleop/scenario.cpp haptics/settings.cpp SEEDS config/scenarios/*.yaml DICT yaml.dict)
+pcavr_fuzz_target(scenario SOURCES teleop/scenario.cpp teleop/faults.cpp haptics/settings.cpp SEEDS config/scenarios/*.yaml config/scenarios/*/*.yaml DICT yaml.dict)
 pcavr_fuzz_target(settings SOURCES haptics/settings.cpp sensor/kinect_settings.cpp SEEDS config/haptics*.yaml config/sensor/*.yaml DICT yaml.dict)
 pcavr_fuzz_target(study SOURCES teleop/study_spec.cpp SEEDS config/study/*.yaml DICT yaml.dict)
 pcavr_fuzz_target(dataset_spec SOURCES dataset/spec.cpp SEEDS config/dataset/*.yaml DICT yaml.dict)
