@@ -7,10 +7,14 @@
 #include <pcl/point_types.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <fstream>
 #include <cstring>
 #include <filesystem>
+#include <sstream>
+#include <string>
+#include <vector>
 
 #include "core/error.hpp"
 #include "core/files.hpp"
@@ -25,24 +29,55 @@ bool has_field(const pcl::PCLPointCloud2& blob, const std::string& name) {
   return false;
 }
 
-// PCL's reader trusts the header; check that it is one before handing the file over.
+// Whether `tok` is a non-negative integer of at most 9 digits (within int for PCL's parser).
+bool small_count(const std::string& tok) {
+  return !tok.empty() && tok.size() <= 9 && std::all_of(tok.begin(), tok.end(), [](char c) { return c >= '0' && c <= '9'; });
+}
+
+// One header line's values, by its key: what PCL's parser will accept without trusting more
+// than it should (`n_fields`: the FIELDS count, once seen).
+bool header_values_ok(const std::string& key, const std::vector<std::string>& v, std::size_t& n_fields) {
+  const auto all = [&](auto pred) { return std::all_of(v.begin(), v.end(), pred); };
+  if (key == "FIELDS") {
+    n_fields = v.size();
+    return !v.empty() && all([](const std::string& t) {
+      return std::all_of(t.begin(), t.end(), [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; });
+    });
+  }
+  if (key == "SIZE")
+    return n_fields && v.size() == n_fields && all([](const std::string& t) { return t == "1" || t == "2" || t == "4" || t == "8"; });
+  if (key == "TYPE") return n_fields && v.size() == n_fields && all([](const std::string& t) { return t == "I" || t == "U" || t == "F"; });
+  if (key == "COUNT") return n_fields && v.size() == n_fields && all([](const std::string& t) { return small_count(t) && t != "0"; });
+  if (key == "WIDTH" || key == "HEIGHT" || key == "POINTS") return v.size() == 1 && small_count(v[0]);
+  if (key == "VIEWPOINT") return v.size() == 7;
+  if (key == "VERSION") return v.size() == 1;
+  if (key == "DATA") return v.size() == 1 && (v[0] == "ascii" || v[0] == "binary" || v[0] == "binary_compressed");
+  return false;  // a key PCL does not know
+}
+
+// PCL's reader trusts the header (a malformed one has made it read freed memory): check that it
+// is a plain one before handing the file over. Printable ASCII only, every key known, each key's
+// values of the right count and kind, FIELDS before SIZE/TYPE/COUNT, and a DATA line.
 bool looks_like_pcd(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   std::string line;
-  bool fields = false, data = false;
+  std::size_t n_fields = 0;
+  bool size = false, type = false;
   for (int n = 0; n < 32 && std::getline(in, line); ++n) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line.empty() || line[0] == '#') continue;
-    const std::string key = line.substr(0, line.find(' '));
-    static const char* known[] = {"VERSION", "FIELDS", "SIZE", "TYPE", "COUNT", "WIDTH", "HEIGHT", "VIEWPOINT", "POINTS", "DATA"};
-    if (std::find(std::begin(known), std::end(known), key) == std::end(known)) return false;
-    fields |= key == "FIELDS";
-    if (key == "DATA") {
-      const std::string kind = line.substr(std::min(line.size(), key.size() + 1));
-      data = kind.rfind("ascii", 0) == 0 || kind.rfind("binary", 0) == 0;  // binary, binary_compressed
-      break;
-    }
+    if (!std::all_of(line.begin(), line.end(), [](char c) { return (c >= 0x20 && c < 0x7f) || c == '\t'; })) return false;
+    std::istringstream words(line);
+    std::string key, tok;
+    words >> key;
+    std::vector<std::string> values;
+    while (words >> tok) values.push_back(tok);
+    if (!header_values_ok(key, values, n_fields)) return false;
+    size |= key == "SIZE";
+    type |= key == "TYPE";
+    if (key == "DATA") return size && type;
   }
-  return fields && data;
+  return false;
 }
 
 // PCL's conversions copy each field from its offset without checking it against the point size
