@@ -15,8 +15,9 @@ std::string join_key(const std::string& parent, const std::string& key) {
 }  // namespace
 
 YamlNode YamlNode::load_file(const std::string& path) {
-  if (!std::filesystem::exists(path)) throw InputError(path + ": file not found");
-  if (std::filesystem::is_directory(path)) throw InputError(path + ": is a directory, expected a YAML file");
+  std::error_code ec;  // a path the OS refuses (too long, ...) is not found, not an exception
+  if (!std::filesystem::exists(path, ec)) throw InputError(path + ": file not found");
+  if (std::filesystem::is_directory(path, ec)) throw InputError(path + ": is a directory, expected a YAML file");
   try {
     return YamlNode(YAML::LoadFile(path), path, "");
   } catch (const YAML::ParserException& e) {

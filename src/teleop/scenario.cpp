@@ -33,7 +33,8 @@ YAML::Node extended(const YamlNode& doc, const std::string& path, int depth) {
   const YamlNode ext = doc.at("extends");
   if (depth >= 8) ext.fail("more than 8 nested extends: (a cycle?)");
   const std::filesystem::path base = std::filesystem::path(path).parent_path() / ext.as_string();
-  if (!std::filesystem::exists(base)) ext.fail("no scenario file '" + base.string() + "' to extend");
+  std::error_code ec;
+  if (!std::filesystem::exists(base, ec)) ext.fail("no scenario file '" + base.string() + "' to extend");
   YamlNode base_doc = YamlNode::load_file(base.string());
   if (!base_doc.is_map()) base_doc.fail("expected a scenario mapping");
   YAML::Node base_root = base_doc.has("extends") ? extended(base_doc, base.string(), depth + 1) : base_doc.raw();
