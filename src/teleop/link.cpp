@@ -17,9 +17,8 @@ double one_pole_gain(double cutoff_hz, double dt_s) { return 1.0 - std::exp(-2.0
 
 // A wave variable as last received, or zero once a send period has passed without one (a zero
 // wave is passive; holding an old one is not).
-Vec3 fresh_wave(const Vec3& wave, long arrived_tick, long tick, const ChannelSettings& c, double dt_s) {
-  const long period = std::max(1L, std::lround(1.0 / (c.rate_hz * dt_s)));
-  return arrived_tick >= 0 && tick - arrived_tick < period ? wave : Vec3::Zero();
+Vec3 fresh_wave(const Vec3& wave, long arrived_tick, long tick, long send_period_ticks) {
+  return arrived_tick >= 0 && tick - arrived_tick < send_period_ticks ? wave : Vec3::Zero();
 }
 
 // TDPA's drift compensation: a step of the slave's route back towards the proxy, at most
@@ -94,6 +93,8 @@ LinkModel make_link_model(const LinkSettings& s, double dt_s, double force_scale
   m.s = s;
   m.dt_s = dt_s;
   m.force_scale = force_scale;
+  m.velocity_gain = one_pole_gain(kVelocityCutoffHz, dt_s);
+  m.send_period_ticks = std::max(1L, std::lround(1.0 / (s.channel.rate_hz * dt_s)));
   const ChannelSettings& c = s.channel;
   m.ideal = c.delay_s == 0 && c.jitter_s == 0 && c.loss.model == LossModel::kNone && c.rate_hz * dt_s >= 1.0 &&
             s.frames.bandwidth_Mbit_s == 0;
@@ -151,9 +152,9 @@ const FeedbackMsg& master_receive(const LinkModel&, LinkState& s, long tick) {
 Vec3 reflected_force(const LinkModel& m, LinkState& s, long tick, const Vec3& proxy) {
   const Vec3 v_raw = (proxy - s.prev_proxy_m) / m.dt_s;
   s.prev_proxy_m = proxy;
-  s.v_proxy_m_per_s += one_pole_gain(kVelocityCutoffHz, m.dt_s) * (v_raw - s.v_proxy_m_per_s);
+  s.v_proxy_m_per_s += m.velocity_gain * (v_raw - s.v_proxy_m_per_s);
   if (m.s.passivity != Passivity::kWave) return s.at_master.contact.f_env_base_N;
-  const Vec3 v_m = fresh_wave(s.at_master.wave_v, s.at_master_tick, tick, m.s.channel, m.dt_s);
+  const Vec3 v_m = fresh_wave(s.at_master.wave_v, s.at_master_tick, tick, m.send_period_ticks);
   s.wave_force_master_N = wave_master_force_N(m.s.wave_impedance_Ns_per_m, s.v_proxy_m_per_s, v_m);
   return -s.wave_force_master_N;  // the network pushes back on the master
 }
@@ -199,7 +200,7 @@ Vec3 slave_route_held(const LinkModel& m, LinkState& s, long tick, const Contact
   const Vec3 f_env = c.in_contact ? c.f_env_base_N : Vec3::Zero();  // the environment's force on the tool
   Vec3 route = s.route_m;
   if (m.s.passivity == Passivity::kWave) {
-    const Vec3 u_s = fresh_wave(s.at_slave.wave_u, s.at_slave_tick, tick, m.s.channel, m.dt_s);
+    const Vec3 u_s = fresh_wave(s.at_slave.wave_u, s.at_slave_tick, tick, m.send_period_ticks);
     const Vec3 xdot = wave_slave_velocity(m.s.wave_impedance_Ns_per_m, u_s, -f_env);
     route += xdot * m.dt_s;
   } else {

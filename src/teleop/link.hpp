@@ -64,6 +64,8 @@ struct LinkModel {
   double dt_s = 0.001;
   double force_scale = 1.0;  // device N per slave N: the master port's energy is booked in slave units
   bool ideal = true;         // no delay, jitter, loss or rate limit: messages arrive in their tick
+  double velocity_gain = 1.0;   // one-pole gain of the master port's velocity estimate (30 Hz)
+  long send_period_ticks = 1;   // ticks between sends (a wave older than this is stale)
 };
 
 // Per run: what the link did and what passivity control did.
