@@ -43,6 +43,7 @@ int run_run(const std::vector<std::string>& argv) {
   teleop::RunOptions opt;
   opt.realtime = args.flag("realtime");
   opt.video_path = args.value("video");
+  opt.trajectory_path = (out / "trajectory.csv").string();  // streamed: a long run's memory stays flat
   if (!opt.video_path.empty() && std::filesystem::path(opt.video_path).extension() != ".mp4")
     throw InputError("--video " + opt.video_path + ": expected a .mp4 file name");
   if (::isatty(STDERR_FILENO)) {

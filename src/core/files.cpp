@@ -32,6 +32,42 @@ void write_file_atomic(const std::filesystem::path& path, const std::string& con
   }
 }
 
+AtomicFileStream::AtomicFileStream(std::filesystem::path path) : path_(std::move(path)), tmp_(path_) {
+  tmp_ += ".partial";
+  f_ = std::fopen(tmp_.c_str(), "wb");
+  if (!f_) throw RuntimeError(path_.string() + ": cannot open for writing");
+  std::setvbuf(f_, nullptr, _IOFBF, 1 << 20);
+}
+
+AtomicFileStream::~AtomicFileStream() {
+  if (!f_) return;
+  std::fclose(f_);
+  std::error_code ec;
+  std::filesystem::remove(tmp_, ec);
+}
+
+void AtomicFileStream::write(const std::string& piece) {
+  if (!f_) throw RuntimeError(path_.string() + ": written after it was committed");
+  if (std::fwrite(piece.data(), 1, piece.size(), f_) != piece.size()) throw RuntimeError(path_.string() + ": write failed");
+}
+
+void AtomicFileStream::commit() {
+  if (!f_) throw RuntimeError(path_.string() + ": committed twice");
+  const bool ok = std::fflush(f_) == 0;
+  std::fclose(f_);
+  f_ = nullptr;
+  std::error_code ec;
+  if (!ok) {
+    std::filesystem::remove(tmp_, ec);
+    throw RuntimeError(path_.string() + ": write failed");
+  }
+  std::filesystem::rename(tmp_, path_, ec);
+  if (ec) {
+    std::filesystem::remove(tmp_, ec);
+    throw RuntimeError(path_.string() + ": cannot move into place: " + ec.message());
+  }
+}
+
 void write_shared_file_atomic(const std::filesystem::path& path, const std::string& content) {
   std::error_code ec;
   if (std::filesystem::exists(path, ec)) {

@@ -1,6 +1,7 @@
 #pragma once
 // Output files are written whole or not at all: content goes to a temporary file beside the
 // target and is renamed into place, so an interrupted run never leaves a half-written file.
+#include <cstdio>
 #include <filesystem>
 #include <string>
 
@@ -13,6 +14,24 @@ void write_file_atomic(const std::filesystem::path& path, const std::string& con
 // study's study.yaml): the temporary file is unique to this process, and an existing file with
 // this content is left as it is.
 void write_shared_file_atomic(const std::filesystem::path& path, const std::string& content);
+
+// A file written piece by piece, whole or not at all: the pieces go to PATH.partial, commit()
+// renames it into place; destroyed without commit() (an exception, a failed run) the partial
+// file is removed. For outputs too large to build in memory first (a long run's trajectory).
+class AtomicFileStream {
+ public:
+  explicit AtomicFileStream(std::filesystem::path path);  // throws RuntimeError naming the path
+  AtomicFileStream(const AtomicFileStream&) = delete;
+  AtomicFileStream& operator=(const AtomicFileStream&) = delete;
+  ~AtomicFileStream();
+  void write(const std::string& piece);  // throws RuntimeError naming the path
+  void commit();                         // closes and moves into place; throws RuntimeError
+  const std::filesystem::path& path() const { return path_; }
+
+ private:
+  std::filesystem::path path_, tmp_;
+  std::FILE* f_ = nullptr;
+};
 
 // Reads a whole text file; throws InputError naming the path if it cannot be read.
 std::string read_text_file(const std::filesystem::path& path);

@@ -5,6 +5,7 @@
 #include <thread>
 
 #include "core/error.hpp"
+#include "core/files.hpp"
 #include "operator/simulated_operator.hpp"
 #include "sim/ft_sensor.hpp"
 
@@ -59,7 +60,7 @@ Loop make_loop(const Scenario& sc, const RunOptions& opt) {
   m.sensing = make_sensing_model(sc, dt, task->goal_m());
   SensingState sensing = make_sensing_state(sc, m.sensing, world, task->unforbidden_bodies());
   ConstraintsState constraints = make_constraints_state(sc, sensing.cloud, task->target_forbidden());
-  RecordingState recording = make_recording_state(m.recording, world, opt.video_path, m.ticks);
+  RecordingState recording = make_recording_state(m.recording, world, opt.video_path, opt.trajectory_path, m.ticks);
   MasterState master = make_master_state(sc, m.master, world, m.start_m);
   MetricsState metrics = make_metrics_state(m.start_m);
   metrics.m.cloud_points = sensing.cloud.cloud.size();
@@ -146,8 +147,9 @@ void step(const LoopModel& m, LoopState& s) {
 }
 
 RunResult finish_run(const LoopModel& m, LoopState& s, double wall_s) {
-  finish_recording(s.recording);
   RunResult r;
+  if (s.recording.file) r.trajectory_file = s.recording.file->path().string();
+  finish_recording(s.recording);
   RunMetrics& mt = s.metrics.m;
   mt.duration_s = static_cast<double>(s.tick) * m.dt_s;
   mt.wall_s = wall_s;

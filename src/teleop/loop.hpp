@@ -49,6 +49,7 @@ struct RunOptions {
   bool realtime = false;   // pace ticks to the wall clock and count missed deadlines
   std::function<void(double t_s, double duration_s)> progress;  // called every 0.1 s simulated
   std::string video_path;  // non-empty: render the run to this .mp4 (30 fps, overlays)
+  std::string trajectory_path;  // non-empty: stream the 1 kHz rows to this CSV instead of keeping them
   bool wrist_sensor = false;  // keep the wrist F/T sensor on for a reader outside the loop (datasets)
 };
 
@@ -120,7 +121,8 @@ bool missed_deadline(std::chrono::steady_clock::time_point wall0, long ticks_don
 
 struct RunResult {
   RunMetrics metrics;
-  std::vector<TickRecord> trajectory;
+  std::vector<TickRecord> trajectory;  // empty when the rows were streamed to trajectory_file
+  std::string trajectory_file;         // RunOptions::trajectory_path, written whole at the end
   std::vector<sim::CollisionEvent> events;
   Vec3 goal_m = Vec3::Zero();      // the point to reach (base frame)
   Vec3 start_m = Vec3::Zero();

@@ -19,41 +19,12 @@ std::string name(E value) {
   return std::string(config::name_of(value));
 }
 
-void put(std::string& s, double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, ",%.6f", v);
-  s += buf;
-}
-void put3(std::string& s, const Vec3& v) {
-  put(s, v.x());
-  put(s, v.y());
-  put(s, v.z());
-}
-
 }  // namespace
 
 std::string trajectory_csv(const RunResult& r) {
-  std::string s =
-      "t,hip_x,hip_y,hip_z,proxy_x,proxy_y,proxy_z,ree_x,ree_y,ree_z,"
-      "f_regional_x,f_regional_y,f_regional_z,f_attractive_x,f_attractive_y,f_attractive_z,"
-      "f_repulsive_x,f_repulsive_y,f_repulsive_z,f_total_x,f_total_y,f_total_z,"
-      "f_contact_x,f_contact_y,f_contact_z,in_contact,collision\n";
+  std::string s = trajectory_csv_header();
   s.reserve(s.size() + r.trajectory.size() * 260);
-  char buf[32];
-  for (const auto& row : r.trajectory) {
-    std::snprintf(buf, sizeof buf, "%.3f", row.t_s);
-    s += buf;
-    put3(s, row.hip_m);
-    put3(s, row.proxy_m);
-    put3(s, row.ree_m);
-    put3(s, row.f_regional_N);
-    put3(s, row.f_attractive_N);
-    put3(s, row.f_repulsive_N);
-    put3(s, row.f_device_N);
-    put3(s, row.f_contact_N);
-    s += row.in_contact ? ",1" : ",0";
-    s += row.collision ? ",1\n" : ",0\n";
-  }
+  for (const auto& row : r.trajectory) append_trajectory_row(s, row);
   return s;
 }
 
@@ -294,7 +265,7 @@ void write_seen_free_view(const std::filesystem::path& dir, const cloud::DepthVi
 std::vector<std::filesystem::path> write_run_outputs(const std::filesystem::path& dir, const Scenario& sc,
                                                      const RunResult& r, bool plots) {
   make_output_dir(dir);
-  write_file_atomic(dir / "trajectory.csv", trajectory_csv(r));
+  if (r.trajectory_file.empty()) write_file_atomic(dir / "trajectory.csv", trajectory_csv(r));
   write_file_atomic(dir / "metrics.json", metrics_json(sc, r).dump());
   if (!r.view.empty()) write_seen_free_view(dir, r.view);
   std::vector<std::filesystem::path> written;

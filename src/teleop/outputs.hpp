@@ -21,7 +21,8 @@ std::map<std::string, double> metric_values(const RunMetrics& m);
 
 std::string summary_paragraph(const Scenario& sc, const RunResult& r);
 
-// Writes trajectory.csv and metrics.json atomically into `dir`, then runs the plot script
+// Writes trajectory.csv (unless the run streamed it, RunResult::trajectory_file) and
+// metrics.json atomically into `dir`, then runs the plot script
 // (a missing Python/matplotlib gives a warning, not a failure). Returns the plot files written.
 std::vector<std::filesystem::path> write_run_outputs(const std::filesystem::path& dir, const Scenario& sc,
                                                      const RunResult& r, bool plots = true);

@@ -12,6 +12,11 @@
 namespace pcavr::teleop {
 
 class RunVideo;
+}  // namespace pcavr::teleop
+namespace pcavr {
+class AtomicFileStream;
+}
+namespace pcavr::teleop {
 
 // One row of trajectory.csv (base frame, metres, newtons).
 struct TickRecord {
@@ -30,8 +35,14 @@ struct RecordingModel {
   int target_body = -1;       // f_contact_N: the target's contact force on the arm
 };
 
+// trajectory.csv's header row and one row (fixed formatting: identical runs give identical bytes).
+std::string trajectory_csv_header();
+void append_trajectory_row(std::string& csv, const TickRecord& row);
+
 struct RecordingState {
-  std::vector<TickRecord> trajectory;
+  std::vector<TickRecord> trajectory;          // the rows kept in memory (no trajectory file)
+  std::unique_ptr<AtomicFileStream> file;      // or streamed to trajectory.csv as they come
+  std::string pending;                         // rows formatted and not yet written to `file`
   std::unique_ptr<RunVideo> video;
   RecordingState();
   RecordingState(RecordingState&&) noexcept;
@@ -40,15 +51,17 @@ struct RecordingState {
 };
 
 RecordingModel make_recording_model(bool trajectory, int target_body, double dt_s);
-// `video_path` empty: no video.
+// `video_path` empty: no video. `trajectory_path` empty: the rows are kept in memory; else they
+// are streamed to that CSV (a long run's memory stays flat) and it is moved into place by
+// finish_recording (removed if the run fails before).
 RecordingState make_recording_state(const RecordingModel& model, const sim::World& world, const std::string& video_path,
-                                    long ticks);
+                                    const std::string& trajectory_path, long ticks);
 
 // Tick `tick`'s row (its f_contact_N is read from the world here) and, every video_every_ticks,
 // a video frame of the world's current state.
 void record_step(const RecordingModel& model, RecordingState& state, sim::World& world, const TickRecord& row,
                  const cloud::PointCloud& cloud, long tick);
-// Closes the video file (moves it into place).
+// Closes the video and trajectory files (moves them into place).
 void finish_recording(RecordingState& state);
 
 }  // namespace pcavr::teleop
