@@ -16,6 +16,7 @@ KinectCloud::KinectCloud(const sim::World& world, const std::string& settings_ya
     Worker w;
     w.snapshot = std::make_unique<sim::World>(world.clone());
     w.pipeline = std::make_unique<sensor::FramePipeline>(*w.snapshot, s);
+    if (concurrent_) w.thread = std::make_unique<WorkerThread>();
     workers_.push_back(std::move(w));
   }
 }
@@ -33,7 +34,7 @@ void KinectCloud::begin(const sim::World& world, const Vec3& goal, const sensor:
   const std::uint64_t frame_seed = rng_();
   const sensor::FrameFaults ff = faults ? *faults : sensor::FrameFaults{};
   if (concurrent_) {
-    in_flight_.push_back(std::async(std::launch::async, [this, &w, frame_seed, goal, ff] { return process(w, frame_seed, goal, ff); }));
+    in_flight_.push_back(w.thread->submit([this, &w, frame_seed, goal, ff] { return process(w, frame_seed, goal, ff); }));
   } else {
     std::promise<Frame> done;
     done.set_value(process(w, frame_seed, goal, ff));

@@ -8,7 +8,7 @@
 // Live frames go through begin() / collect(): begin() snapshots the world's state into a
 // worker's own copy of the world and processes it (on its own thread when concurrent, else at
 // once); collect() hands over the oldest frame in flight. `workers` frames can be in flight at
-// once, each with its own copy of the world and renderer. Every frame's noise stream is drawn
+// once, each with its own copy of the world and renderer and its own long-lived thread. Every frame's noise stream is drawn
 // in begin()'s order and the loop delivers each frame a fixed number of camera periods after its
 // capture, so the result does not depend on the threads' timing: concurrent and inline runs give
 // identical outputs.
@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "core/rng.hpp"
+#include "core/worker_thread.hpp"
 #include "sensor/depth_faults.hpp"
 #include "teleop/occlusion_memory.hpp"
 #include "teleop/scene_cloud.hpp"
@@ -70,6 +71,7 @@ class KinectCloud {
   struct Worker {
     std::unique_ptr<sim::World> snapshot;  // the worker's copy of the world
     std::unique_ptr<sensor::FramePipeline> pipeline;
+    std::unique_ptr<WorkerThread> thread;  // concurrent: the thread its frames run on
   };
   Frame process(Worker& w, std::uint64_t frame_seed, const Vec3& goal_base_m, const sensor::FrameFaults& faults);
 

@@ -231,8 +231,9 @@ Vec3 slave_route_held(const LinkModel& m, LinkState& s, long tick, const Contact
   return route;
 }
 
-LinkMetrics finish_link(const LinkState& s) {
+LinkMetrics finish_link(const LinkModel& model, const LinkState& s) {
   LinkMetrics m = s.m;
+  m.ideal = model.ideal;
   m.to_slave = s.to_slave.stats();
   m.to_master = s.to_master.stats();
   m.frames = s.frames.stats();

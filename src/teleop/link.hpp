@@ -70,6 +70,7 @@ struct LinkModel {
 
 // Per run: what the link did and what passivity control did.
 struct LinkMetrics {
+  bool ideal = true;                         // the run's link was LinkModel::ideal
   ChannelStats to_slave, to_master;
   FrameLinkStats frames;
   PortEnergy master_port, slave_port;        // slave units (J)
@@ -118,6 +119,6 @@ void slave_accept(LinkState& state, long tick, const CommandMsg& msg);
 // slave_route on the command held, without reading the channel.
 Vec3 slave_route_held(const LinkModel& model, LinkState& state, long tick, const ContactFeedback& contact);
 // The run's link metrics (channel and frame counts, press stability).
-LinkMetrics finish_link(const LinkState& state);
+LinkMetrics finish_link(const LinkModel& model, const LinkState& state);
 
 }  // namespace pcavr::teleop

@@ -169,7 +169,7 @@ RunResult finish_run(const LoopModel& m, LoopState& s, double wall_s) {
   r.goal_m = s.task->goal_m();
   r.start_m = m.start_m;
   r.view = s.sensing.cloud.view;
-  r.link = finish_link(s.link);
+  r.link = finish_link(m.link, s.link);
   r.metrics.passivity_energy_min_J = std::min(r.link.master_observer_min_J, r.link.slave_observer_min_J);
   r.metrics.passivity_dissipated_J = r.link.master_dissipated_J + r.link.slave_dissipated_J;
   r.metrics.passivity_pc_ticks = r.link.master_pc_ticks + r.link.slave_pc_ticks;

@@ -173,7 +173,7 @@ Json metrics_json(const Scenario& sc, const RunResult& r) {
   }
   // The link's record where it can say something: a real link, passivity control, or a force
   // that crosses it (shipped runs without one keep their metrics.json as it was).
-  if (!make_link_model(sc.link, 0.001, 1.0).ideal || sc.link.passivity != Passivity::kNone ||
+  if (!r.link.ideal || sc.link.passivity != Passivity::kNone ||
       (sc.task.kind == TaskKind::kPress && sc.press.feedback == PressFeedback::kForce))
     j["link"] = link_json(sc.link, r.link);
   if (r.udp) j["udp"] = udp_json(*r.udp, m.missed_deadlines);
