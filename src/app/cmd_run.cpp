@@ -8,6 +8,7 @@
 #include "app/args.hpp"
 #include "app/command.hpp"
 #include "core/error.hpp"
+#include "core/interrupt.hpp"
 #include "core/files.hpp"
 #include "teleop/outputs.hpp"
 #include "teleop/scenario.hpp"
@@ -41,6 +42,8 @@ int run_run(const std::vector<std::string>& argv) {
   make_output_dir(out);
 
   teleop::RunOptions opt;
+  install_interrupt_handlers();
+  opt.interruptible = true;
   opt.realtime = args.flag("realtime");
   opt.video_path = args.value("video");
   opt.trajectory_path = (out / "trajectory.csv").string();  // streamed: a long run's memory stays flat

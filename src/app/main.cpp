@@ -8,6 +8,7 @@
 
 #include "app/command.hpp"
 #include "core/error.hpp"
+#include "core/interrupt.hpp"
 
 namespace pcavr::app {
 
@@ -35,6 +36,7 @@ void print_help() {
       "  3  the run itself failed (for instance no offscreen rendering context)\n"
       "  4  the physics failed: a MuJoCo warning (contact or constraint buffer full, bad\n"
       "     qpos/qvel/qacc/ctrl); the message names the warning and the simulated time\n"
+      "  130 pcavr run interrupted (SIGINT or SIGTERM): its unfinished outputs are removed\n"
       "\nPaths to shipped files (models/, scenes/, config/) may be given relative to the source tree.\n");
 }
 
@@ -69,6 +71,9 @@ int main(int argc, char** argv) {
   } catch (const InputError& e) {
     std::fprintf(stderr, "pcavr %s: error: %s\n", it->name.c_str(), e.what());
     return static_cast<int>(ExitCode::kBadInput);
+  } catch (const Interrupted& e) {
+    std::fprintf(stderr, "pcavr %s: %s\n", it->name.c_str(), e.what());
+    return static_cast<int>(ExitCode::kInterrupted);
   } catch (const PhysicsError& e) {
     std::fprintf(stderr, "pcavr %s: physics failed: %s\n", it->name.c_str(), e.what());
     return static_cast<int>(ExitCode::kPhysics);

@@ -12,6 +12,7 @@ enum class ExitCode : int {
   kBadInput = 2,    // missing/malformed file, unknown key, value out of range, bad arguments
   kRuntime = 3,     // the run itself failed (e.g. no offscreen rendering context)
   kPhysics = 4,     // the physics failed: a MuJoCo warning (buffer full, bad qpos/qvel/qacc/ctrl)
+  kInterrupted = 130,  // pcavr run stopped by SIGINT or SIGTERM (128 + SIGINT, the shell's convention)
 };
 
 // Bad input at the boundary: the message names the file (and line/key where known) and what was

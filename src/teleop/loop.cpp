@@ -6,6 +6,7 @@
 
 #include "core/error.hpp"
 #include "core/files.hpp"
+#include "core/interrupt.hpp"
 #include "operator/simulated_operator.hpp"
 #include "sim/ft_sensor.hpp"
 
@@ -186,6 +187,7 @@ RunResult run_scenario(const Scenario& sc, const RunOptions& opt) {
   Loop loop = make_loop(sc, opt);
   const auto wall0 = std::chrono::steady_clock::now();
   while (!loop.state.done) {
+    if (opt.interruptible && interrupted()) throw_interrupted("at t = " + std::to_string(loop.state.last.t_s) + " s");
     step(loop.model, loop.state);
     if (opt.realtime && missed_deadline(wall0, loop.state.tick, loop.model.dt_s)) ++loop.state.metrics.m.missed_deadlines;
     if (opt.progress && (loop.state.tick - 1) % 100 == 0) opt.progress(loop.state.last.t_s, sc.duration_s);

@@ -50,6 +50,7 @@ struct RunOptions {
   std::function<void(double t_s, double duration_s)> progress;  // called every 0.1 s simulated
   std::string video_path;  // non-empty: render the run to this .mp4 (30 fps, overlays)
   std::string trajectory_path;  // non-empty: stream the 1 kHz rows to this CSV instead of keeping them
+  bool interruptible = false;  // a SIGINT/SIGTERM (core/interrupt.hpp) stops the run with Interrupted
   bool wrist_sensor = false;  // keep the wrist F/T sensor on for a reader outside the loop (datasets)
 };
 

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "core/error.hpp"
+#include "core/interrupt.hpp"
 
 namespace pcavr::teleop {
 
@@ -81,6 +82,7 @@ RunResult run_slave_udp(const Scenario& sc, UdpEndpoint& ep, const RunOptions& o
   double quiet_s = 0;
   while (!s.done) {
     const double t_s = static_cast<double>(s.tick) * loop.model.dt_s;
+    if (opt.interruptible && interrupted()) throw_interrupted("at t = " + std::to_string(t_s) + " s");
     const std::optional<CommandMsg> c = ep.poll();
     quiet_s = seconds_since(last_command);
     if (c) {

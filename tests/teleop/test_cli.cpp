@@ -1,7 +1,12 @@
 #include <gtest/gtest.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
 
+#include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <thread>
 
 #include "app/cli_runner.hpp"
 
@@ -22,6 +27,35 @@ TEST(RunCli, WritesMetricsTrajectoryAndASummary) {
   std::string header;
   std::getline(traj, header);
   EXPECT_EQ(header.rfind("t,hip_x,hip_y,hip_z,proxy_x", 0), 0u) << header;
+  std::filesystem::remove_all(dir);
+}
+
+TEST(RunCli, SigtermMidRunExitsWith130AndLeavesNoHalfWrittenFile) {
+  const std::string dir = out_dir("sigterm");
+  std::filesystem::remove_all(dir);
+  const std::string exe = PCAVR_EXE;
+  std::vector<std::string> args = {exe, "run", "config/scenarios/paper000_T2_env2.yaml", "--no-plots", "--out", dir,
+                                   "--set", "duration_s=60", "--set", "stop_when_done=false"};
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  ASSERT_EQ(posix_spawn(&pid, exe.c_str(), nullptr, nullptr, argv.data(), environ), 0);
+  // Wait until the trajectory is being streamed (its first piece is on disk), then stop it.
+  const auto partial = std::filesystem::path(dir) / "trajectory.csv.partial";
+  const auto t0 = std::chrono::steady_clock::now();
+  while (!(std::filesystem::exists(partial) && std::filesystem::file_size(partial) > 0) &&
+         std::chrono::steady_clock::now() - t0 < std::chrono::seconds(120))
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  ASSERT_TRUE(std::filesystem::exists(partial)) << "the run never started streaming";
+  ASSERT_EQ(::kill(pid, SIGTERM), 0);
+  int status = 0;
+  ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+  ASSERT_TRUE(WIFEXITED(status)) << "ended by a signal, not by the handler";
+  EXPECT_EQ(WEXITSTATUS(status), 130);
+  EXPECT_FALSE(std::filesystem::exists(partial));
+  EXPECT_FALSE(std::filesystem::exists(std::filesystem::path(dir) / "trajectory.csv"));
+  EXPECT_FALSE(std::filesystem::exists(std::filesystem::path(dir) / "metrics.json"));
   std::filesystem::remove_all(dir);
 }
 
