@@ -166,23 +166,36 @@ class VoxelHashIndex final : public SpatialIndex {
         I[at] = static_cast<std::uint32_t>(i);
       }
     }
-    // Pass 4: the tight box of every run. On a surface it is much thinner than its cell, so a query
-    // skips, or takes whole without the per-point test, far more runs than cell bounds allow.
+    // Pass 4: the tight box of every run and of every aligned group of kGroup points in it. On a
+    // surface a run's box is much thinner than its cell, so a query skips, or takes whole without
+    // the per-point test, far more runs than cell bounds allow; a run the sphere cuts is visited
+    // group by group (an organised cloud's group is a piece of one pixel row), so the points
+    // handed on as candidates are about those near the sphere, not the whole cell's.
     box_.resize(runs);
+    group_begin_.resize(runs + 1);
+    group_box_.clear();
     {
       const float* X = x_.data();
       const float* Y = y_.data();
       const float* Z = z_.data();
       const std::uint32_t* begin = run_begin_.data();
       for (std::size_t r = 0; r < runs; ++r) {
+        group_begin_[r] = static_cast<std::uint32_t>(group_box_.size());
         Box bx;
-        for (std::uint32_t j = begin[r]; j < begin[r + 1]; ++j) {
-          bx.lo[0] = std::min(bx.lo[0], X[j]), bx.hi[0] = std::max(bx.hi[0], X[j]);
-          bx.lo[1] = std::min(bx.lo[1], Y[j]), bx.hi[1] = std::max(bx.hi[1], Y[j]);
-          bx.lo[2] = std::min(bx.lo[2], Z[j]), bx.hi[2] = std::max(bx.hi[2], Z[j]);
+        for (std::uint32_t j0 = begin[r]; j0 < begin[r + 1]; j0 += kGroup) {
+          Box g;
+          const std::uint32_t j1 = std::min(begin[r + 1], j0 + kGroup);
+          for (std::uint32_t j = j0; j < j1; ++j) {
+            g.lo[0] = std::min(g.lo[0], X[j]), g.hi[0] = std::max(g.hi[0], X[j]);
+            g.lo[1] = std::min(g.lo[1], Y[j]), g.hi[1] = std::max(g.hi[1], Y[j]);
+            g.lo[2] = std::min(g.lo[2], Z[j]), g.hi[2] = std::max(g.hi[2], Z[j]);
+          }
+          for (int k = 0; k < 3; ++k) bx.lo[k] = std::min(bx.lo[k], g.lo[k]), bx.hi[k] = std::max(bx.hi[k], g.hi[k]);
+          group_box_.push_back(g);
         }
         box_[r] = bx;
       }
+      group_begin_[runs] = static_cast<std::uint32_t>(group_box_.size());
     }
     st.points = n;
     st.cells = n_cells_;
@@ -313,29 +326,60 @@ class VoxelHashIndex final : public SpatialIndex {
     }
   }
 
+  // Where a box lies against the sphere, with slack either way (the exact test stays per point).
+  enum class Overlap { kMiss, kCut, kInside };
+  struct Box;
+  static Overlap overlap(const Box& bx, const Eigen::Vector3f& q, float r2) {
+    float gap2 = 0, far2 = 0;
+    for (int k = 0; k < 3; ++k) {
+      const float lo = bx.lo[k] - q[k], hi = q[k] - bx.hi[k];
+      const float g = std::max(0.0f, std::max(lo, hi));
+      const float f = std::max(std::abs(lo), std::abs(hi));
+      gap2 += g * g;
+      far2 += f * f;
+    }
+    if (gap2 > r2 * 1.0001f + 1e-12f) return Overlap::kMiss;
+    return far2 < r2 * 0.9999f - 1e-12f ? Overlap::kInside : Overlap::kCut;
+  }
+
   void visit_run(std::size_t run, std::uint8_t s, const Eigen::Vector3f& q, float r2, NeighbourSink& sink, bool inside) const {
     const std::uint32_t b = run_begin_[run], e = run_begin_[run + 1];
     if (b == e) return;
-    bool whole = inside;
-    if (!whole) {
-      // The run's box against the sphere, with slack (the exact test stays per point).
-      const Box& bx = box_[run];
-      float gap2 = 0, far2 = 0;
-      for (int k = 0; k < 3; ++k) {
-        const float lo = bx.lo[k] - q[k], hi = q[k] - bx.hi[k];
-        const float g = std::max(0.0f, std::max(lo, hi));
-        const float f = std::max(std::abs(lo), std::abs(hi));
-        gap2 += g * g;
-        far2 += f * f;
-      }
-      if (gap2 > r2 * 1.0001f + 1e-12f) return;
-      whole = far2 < r2 * 0.9999f - 1e-12f;
-    }
-    if (whole) {
+    const Overlap o = inside ? Overlap::kInside : overlap(box_[run], q, r2);
+    if (o == Overlap::kMiss) return;
+    if (o == Overlap::kInside) {
       sink.block(s, &x_[b], &y_[b], &z_[b], &idx_[b], e - b);
-    } else {
-      sink.candidates(s, &x_[b], &y_[b], &z_[b], &idx_[b], e - b, q, r2);
+      return;
     }
+    // The sphere cuts the run: the spans of neighbouring groups it reaches are handed on as
+    // candidates, the groups it misses skipped. Every span starts at a multiple of kGroup in the run, so a point keeps its
+    // position modulo 16 within what the sink sees (the implicit-surface kernel's lane: its sums
+    // are bit-identical to those of the whole run), and the points of skipped groups are ones
+    // within_radius() rejects, which add nothing to any sink.
+    const std::uint32_t g0 = group_begin_[run], g1 = group_begin_[run + 1];
+    if (g1 - g0 == 1) {
+      sink.candidates(s, &x_[b], &y_[b], &z_[b], &idx_[b], e - b, q, r2);
+      return;
+    }
+    const float r2s = r2 * 1.0001f + 1e-12f;
+    const Box* gb = group_box_.data();
+    std::uint32_t g = g0;
+    while (g < g1) {
+      while (g < g1 && !near(gb[g], q, r2s)) ++g;  // groups the sphere misses
+      if (g == g1) break;
+      const std::uint32_t first = g;
+      while (g < g1 && near(gb[g], q, r2s)) ++g;
+      const std::uint32_t j0 = b + (first - g0) * kGroup, j1 = std::min(e, b + (g - g0) * kGroup);
+      sink.candidates(s, &x_[j0], &y_[j0], &z_[j0], &idx_[j0], j1 - j0, q, r2);
+    }
+  }
+
+  // True unless the box lies beyond the sphere (squared radius with slack r2s), branch-free.
+  static bool near(const Box& bx, const Eigen::Vector3f& q, float r2s) {
+    const float gx = std::max(0.0f, std::max(bx.lo[0] - q[0], q[0] - bx.hi[0]));
+    const float gy = std::max(0.0f, std::max(bx.lo[1] - q[1], q[1] - bx.hi[1]));
+    const float gz = std::max(0.0f, std::max(bx.lo[2] - q[2], q[2] - bx.hi[2]));
+    return gx * gx + gy * gy + gz * gz <= r2s;
   }
 
   // Axis-aligned bounds of one run's points (empty: lo > hi).
@@ -344,6 +388,10 @@ class VoxelHashIndex final : public SpatialIndex {
     float hi[3] = {-std::numeric_limits<float>::max(), -std::numeric_limits<float>::max(), -std::numeric_limits<float>::max()};
   };
   std::vector<Box> box_;
+  // Points per group: a multiple of the implicit-surface kernel's 16 lanes (see visit_run).
+  static constexpr std::uint32_t kGroup = 16;
+  std::vector<Box> group_box_;            // the box of every group, run by run
+  std::vector<std::uint32_t> group_begin_;  // first group of each run; runs + 1 entries
 
   static constexpr std::uint64_t kEmptyKey = ~0ull;
   static constexpr int kRecentBits = 8;
