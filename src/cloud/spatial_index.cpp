@@ -173,14 +173,14 @@ class VoxelHashIndex final : public SpatialIndex {
     // handed on as candidates are about those near the sphere, not the whole cell's.
     box_.resize(runs);
     group_begin_.resize(runs + 1);
-    group_box_.clear();
+    for (int k = 0; k < 3; ++k) glo_[k].clear(), ghi_[k].clear();
     {
       const float* X = x_.data();
       const float* Y = y_.data();
       const float* Z = z_.data();
       const std::uint32_t* begin = run_begin_.data();
       for (std::size_t r = 0; r < runs; ++r) {
-        group_begin_[r] = static_cast<std::uint32_t>(group_box_.size());
+        group_begin_[r] = static_cast<std::uint32_t>(glo_[0].size());
         Box bx;
         for (std::uint32_t j0 = begin[r]; j0 < begin[r + 1]; j0 += kGroup) {
           Box g;
@@ -191,11 +191,11 @@ class VoxelHashIndex final : public SpatialIndex {
             g.lo[2] = std::min(g.lo[2], Z[j]), g.hi[2] = std::max(g.hi[2], Z[j]);
           }
           for (int k = 0; k < 3; ++k) bx.lo[k] = std::min(bx.lo[k], g.lo[k]), bx.hi[k] = std::max(bx.hi[k], g.hi[k]);
-          group_box_.push_back(g);
+          for (int k = 0; k < 3; ++k) glo_[k].push_back(g.lo[k]), ghi_[k].push_back(g.hi[k]);
         }
         box_[r] = bx;
       }
-      group_begin_[runs] = static_cast<std::uint32_t>(group_box_.size());
+      group_begin_[runs] = static_cast<std::uint32_t>(glo_[0].size());
     }
     st.points = n;
     st.cells = n_cells_;
@@ -361,25 +361,36 @@ class VoxelHashIndex final : public SpatialIndex {
       sink.candidates(s, &x_[b], &y_[b], &z_[b], &idx_[b], e - b, q, r2);
       return;
     }
+    // The groups' nearness first, a chunk at a time in one vectorisable pass over their boxes
+    // (SoA), then the spans of near groups.
     const float r2s = r2 * 1.0001f + 1e-12f;
-    const Box* gb = group_box_.data();
-    std::uint32_t g = g0;
-    while (g < g1) {
-      while (g < g1 && !near(gb[g], q, r2s)) ++g;  // groups the sphere misses
-      if (g == g1) break;
-      const std::uint32_t first = g;
-      while (g < g1 && near(gb[g], q, r2s)) ++g;
-      const std::uint32_t j0 = b + (first - g0) * kGroup, j1 = std::min(e, b + (g - g0) * kGroup);
-      sink.candidates(s, &x_[j0], &y_[j0], &z_[j0], &idx_[j0], j1 - j0, q, r2);
+    constexpr std::uint32_t kChunk = 64;
+    std::uint8_t near[kChunk];
+    bool open = false;  // a span of near groups is open, begun at point span_b
+    std::uint32_t span_b = b;
+    for (std::uint32_t c0 = g0; c0 < g1; c0 += kChunk) {
+      const std::uint32_t m = std::min(kChunk, g1 - c0);
+      const float* lx = &glo_[0][c0], *ly = &glo_[1][c0], *lz = &glo_[2][c0];
+      const float* hx = &ghi_[0][c0], *hy = &ghi_[1][c0], *hz = &ghi_[2][c0];
+      const float qx = q.x(), qy = q.y(), qz = q.z();
+      for (std::uint32_t i = 0; i < m; ++i) {
+        const float gx = std::max(0.0f, std::max(lx[i] - qx, qx - hx[i]));
+        const float gy = std::max(0.0f, std::max(ly[i] - qy, qy - hy[i]));
+        const float gz = std::max(0.0f, std::max(lz[i] - qz, qz - hz[i]));
+        near[i] = gx * gx + gy * gy + gz * gz <= r2s;
+      }
+      for (std::uint32_t i = 0; i < m; ++i) {
+        if (static_cast<bool>(near[i]) == open) continue;
+        const std::uint32_t j = b + (c0 - g0 + i) * kGroup;
+        if (!open) {
+          span_b = j;
+        } else {
+          sink.candidates(s, &x_[span_b], &y_[span_b], &z_[span_b], &idx_[span_b], j - span_b, q, r2);
+        }
+        open = !open;
+      }
     }
-  }
-
-  // True unless the box lies beyond the sphere (squared radius with slack r2s), branch-free.
-  static bool near(const Box& bx, const Eigen::Vector3f& q, float r2s) {
-    const float gx = std::max(0.0f, std::max(bx.lo[0] - q[0], q[0] - bx.hi[0]));
-    const float gy = std::max(0.0f, std::max(bx.lo[1] - q[1], q[1] - bx.hi[1]));
-    const float gz = std::max(0.0f, std::max(bx.lo[2] - q[2], q[2] - bx.hi[2]));
-    return gx * gx + gy * gy + gz * gz <= r2s;
+    if (open) sink.candidates(s, &x_[span_b], &y_[span_b], &z_[span_b], &idx_[span_b], e - span_b, q, r2);
   }
 
   // Axis-aligned bounds of one run's points (empty: lo > hi).
@@ -390,7 +401,7 @@ class VoxelHashIndex final : public SpatialIndex {
   std::vector<Box> box_;
   // Points per group: a multiple of the implicit-surface kernel's 16 lanes (see visit_run).
   static constexpr std::uint32_t kGroup = 16;
-  std::vector<Box> group_box_;            // the box of every group, run by run
+  std::vector<float> glo_[3], ghi_[3];     // the box of every group, run by run (SoA)
   std::vector<std::uint32_t> group_begin_;  // first group of each run; runs + 1 entries
 
   static constexpr std::uint64_t kEmptyKey = ~0ull;
