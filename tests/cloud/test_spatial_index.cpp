@@ -1,7 +1,10 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
+#include <tuple>
 #include <random>
 
 #include "cloud/spatial_index.hpp"
@@ -125,6 +128,71 @@ TEST(SpatialIndex, HugeRadiusFindsEverything) {
   auto index = make_spatial_index(IndexBackend::kPcavr, 0.005);
   index->build(c.p_m, {});
   EXPECT_EQ(radius_indices(*index, Eigen::Vector3f(0, 0, 0), 100.0f).size(), c.size());
+}
+
+// What keeps every implicit-surface sum bit-identical while a query skips the groups of a run its
+// sphere misses: each span handed to the sink starts at a multiple of 16 points into its run (the
+// kernel's lane of a point is its position modulo 16 in what it is given) and is consecutive in
+// the run. The run layout is rebuilt here from its definition: cells of the grid from the finite
+// points' minimum, points of one (cell, slot) in cloud order.
+TEST(SpatialIndex, EverySpanStartsAtAMultipleOf16PointsIntoItsRun) {
+  auto c = testing::kinect_table_cloud(320, 240, true, 7);
+  std::vector<std::uint8_t> slot(c.size());
+  for (std::size_t i = 0; i < c.size(); ++i) slot[i] = static_cast<std::uint8_t>(c.label[i]);
+  const float cell = 0.05f, inv = 1.0f / cell;
+  Eigen::Vector3f lo = Eigen::Vector3f::Constant(std::numeric_limits<float>::max());
+  for (const auto& p : c.p_m)
+    if (p.allFinite()) lo = lo.cwiseMin(p);
+  std::map<std::tuple<long, long, long, int>, std::uint32_t> count;  // points of each run so far
+  std::vector<std::pair<std::tuple<long, long, long, int>, std::uint32_t>> run_rank(c.size());
+  for (std::size_t i = 0; i < c.size(); ++i) {
+    if (!c.p_m[i].allFinite()) continue;
+    const Eigen::Vector3f g = (c.p_m[i] - lo) * inv;
+    const auto key = std::make_tuple(static_cast<long>(g.x()), static_cast<long>(g.y()), static_cast<long>(g.z()), int{slot[i]});
+    run_rank[i] = {key, count[key]++};
+  }
+  class Spans : public NeighbourSink {
+   public:
+    explicit Spans(const decltype(run_rank)& rr) : rr_(rr) {}
+    void block(std::uint8_t, const float*, const float*, const float*, const std::uint32_t* index, std::size_t n) override {
+      check(index, n);
+      found.insert(found.end(), index, index + n);
+    }
+    void candidates(std::uint8_t, const float* x, const float* y, const float* z, const std::uint32_t* index, std::size_t n,
+                    const Eigen::Vector3f& q, float r2) override {
+      check(index, n);
+      for (std::size_t i = 0; i < n; ++i)
+        if (within_radius(x[i], y[i], z[i], q, r2)) found.push_back(index[i]);
+    }
+    void check(const std::uint32_t* index, std::size_t n) {
+      mid_run += rr_[index[0]].second > 0;
+      misaligned += rr_[index[0]].second % 16 != 0;
+      for (std::size_t i = 1; i < n; ++i)
+        broken += rr_[index[i]].first != rr_[index[0]].first || rr_[index[i]].second != rr_[index[0]].second + i;
+    }
+    std::vector<std::uint32_t> found;
+    int mid_run = 0, misaligned = 0, broken = 0;
+
+   private:
+    const decltype(run_rank)& rr_;
+  };
+  auto index = make_spatial_index(IndexBackend::kPcavr, cell);
+  index->build(c.p_m, slot);
+  Rng rng = make_rng(11);
+  std::uniform_real_distribution<float> ux(-0.35f, 0.35f), uy(-0.25f, 0.35f), uz(-0.02f, 0.15f), ur(0.005f, 0.06f);
+  int mid_run = 0;
+  for (int k = 0; k < 300; ++k) {
+    const Eigen::Vector3f q(ux(rng), uy(rng), uz(rng));
+    const float r = ur(rng);
+    Spans sink(run_rank);
+    index->radius_query(q, r, sink);
+    std::sort(sink.found.begin(), sink.found.end());
+    ASSERT_EQ(sink.found, brute_force(c.p_m, slot, q, r)) << "q " << q.transpose() << " r " << r;
+    EXPECT_EQ(sink.misaligned, 0) << "q " << q.transpose() << " r " << r;
+    EXPECT_EQ(sink.broken, 0) << "q " << q.transpose() << " r " << r;
+    mid_run += sink.mid_run;
+  }
+  EXPECT_GT(mid_run, 100);  // the queries do skip groups: spans begin inside runs
 }
 
 TEST(SpatialIndex, UnknownBackendNameIsAnInputError) {
