@@ -173,29 +173,41 @@ class VoxelHashIndex final : public SpatialIndex {
     // handed on as candidates are about those near the sphere, not the whole cell's.
     box_.resize(runs);
     group_begin_.resize(runs + 1);
-    for (int k = 0; k < 3; ++k) glo_[k].clear(), ghi_[k].clear();
+    {
+      const std::uint32_t* begin = run_begin_.data();
+      std::uint32_t groups = 0;
+      for (std::size_t r = 0; r < runs; ++r) {
+        group_begin_[r] = groups;
+        groups += (begin[r + 1] - begin[r] + kGroup - 1) / kGroup;
+      }
+      group_begin_[runs] = groups;
+      for (int k = 0; k < 3; ++k) glo_[k].resize(groups), ghi_[k].resize(groups);
+    }
     {
       const float* X = x_.data();
       const float* Y = y_.data();
       const float* Z = z_.data();
       const std::uint32_t* begin = run_begin_.data();
+      float* lo[3] = {glo_[0].data(), glo_[1].data(), glo_[2].data()};
+      float* hi[3] = {ghi_[0].data(), ghi_[1].data(), ghi_[2].data()};
       for (std::size_t r = 0; r < runs; ++r) {
-        group_begin_[r] = static_cast<std::uint32_t>(glo_[0].size());
         Box bx;
-        for (std::uint32_t j0 = begin[r]; j0 < begin[r + 1]; j0 += kGroup) {
-          Box g;
+        std::uint32_t g = group_begin_[r];
+        for (std::uint32_t j0 = begin[r]; j0 < begin[r + 1]; j0 += kGroup, ++g) {
+          Box gb;
           const std::uint32_t j1 = std::min(begin[r + 1], j0 + kGroup);
           for (std::uint32_t j = j0; j < j1; ++j) {
-            g.lo[0] = std::min(g.lo[0], X[j]), g.hi[0] = std::max(g.hi[0], X[j]);
-            g.lo[1] = std::min(g.lo[1], Y[j]), g.hi[1] = std::max(g.hi[1], Y[j]);
-            g.lo[2] = std::min(g.lo[2], Z[j]), g.hi[2] = std::max(g.hi[2], Z[j]);
+            gb.lo[0] = std::min(gb.lo[0], X[j]), gb.hi[0] = std::max(gb.hi[0], X[j]);
+            gb.lo[1] = std::min(gb.lo[1], Y[j]), gb.hi[1] = std::max(gb.hi[1], Y[j]);
+            gb.lo[2] = std::min(gb.lo[2], Z[j]), gb.hi[2] = std::max(gb.hi[2], Z[j]);
           }
-          for (int k = 0; k < 3; ++k) bx.lo[k] = std::min(bx.lo[k], g.lo[k]), bx.hi[k] = std::max(bx.hi[k], g.hi[k]);
-          for (int k = 0; k < 3; ++k) glo_[k].push_back(g.lo[k]), ghi_[k].push_back(g.hi[k]);
+          for (int k = 0; k < 3; ++k) {
+            lo[k][g] = gb.lo[k], hi[k][g] = gb.hi[k];
+            bx.lo[k] = std::min(bx.lo[k], gb.lo[k]), bx.hi[k] = std::max(bx.hi[k], gb.hi[k]);
+          }
         }
         box_[r] = bx;
       }
-      group_begin_[runs] = static_cast<std::uint32_t>(glo_[0].size());
     }
     st.points = n;
     st.cells = n_cells_;
