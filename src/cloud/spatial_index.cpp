@@ -369,17 +369,18 @@ class VoxelHashIndex final : public SpatialIndex {
     // are bit-identical to those of the whole run), and the points of skipped groups are ones
     // within_radius() rejects, which add nothing to any sink.
     const std::uint32_t g0 = group_begin_[run], g1 = group_begin_[run + 1];
-    if (g1 - g0 == 1) {
+    if (g1 - g0 <= kWholeGroups) {  // a short run: the per-point test costs less than the groups'
       sink.candidates(s, &x_[b], &y_[b], &z_[b], &idx_[b], e - b, q, r2);
       return;
     }
     // The groups' nearness first, a chunk at a time in one vectorisable pass over their boxes
-    // (SoA), then the spans of near groups.
+    // (SoA), then the spans of near groups. A gap of fewer than kMinGap far groups stays in its
+    // span: handing on a span costs the sink more than testing a few more points.
     const float r2s = r2 * 1.0001f + 1e-12f;
     constexpr std::uint32_t kChunk = 64;
     std::uint8_t near[kChunk];
-    bool open = false;  // a span of near groups is open, begun at point span_b
-    std::uint32_t span_b = b;
+    bool has_span = false;
+    std::uint32_t span_b = b, span_e = b;
     for (std::uint32_t c0 = g0; c0 < g1; c0 += kChunk) {
       const std::uint32_t m = std::min(kChunk, g1 - c0);
       const float* lx = &glo_[0][c0], *ly = &glo_[1][c0], *lz = &glo_[2][c0];
@@ -392,17 +393,18 @@ class VoxelHashIndex final : public SpatialIndex {
         near[i] = gx * gx + gy * gy + gz * gz <= r2s;
       }
       for (std::uint32_t i = 0; i < m; ++i) {
-        if (static_cast<bool>(near[i]) == open) continue;
-        const std::uint32_t j = b + (c0 - g0 + i) * kGroup;
-        if (!open) {
-          span_b = j;
-        } else {
-          sink.candidates(s, &x_[span_b], &y_[span_b], &z_[span_b], &idx_[span_b], j - span_b, q, r2);
+        if (!near[i]) continue;
+        const std::uint32_t j = b + (c0 - g0 + i) * kGroup, je = std::min(e, j + kGroup);
+        if (has_span && j - span_e < kMinGap * kGroup) {
+          span_e = je;
+          continue;
         }
-        open = !open;
+        if (has_span) sink.candidates(s, &x_[span_b], &y_[span_b], &z_[span_b], &idx_[span_b], span_e - span_b, q, r2);
+        has_span = true;
+        span_b = j, span_e = je;
       }
     }
-    if (open) sink.candidates(s, &x_[span_b], &y_[span_b], &z_[span_b], &idx_[span_b], e - span_b, q, r2);
+    if (has_span) sink.candidates(s, &x_[span_b], &y_[span_b], &z_[span_b], &idx_[span_b], span_e - span_b, q, r2);
   }
 
   // Axis-aligned bounds of one run's points (empty: lo > hi).
@@ -413,6 +415,10 @@ class VoxelHashIndex final : public SpatialIndex {
   std::vector<Box> box_;
   // Points per group: a multiple of the implicit-surface kernel's 16 lanes (see visit_run).
   static constexpr std::uint32_t kGroup = 16;
+  // A cut run of at most this many groups is handed on whole.
+  static constexpr std::uint32_t kWholeGroups = 8;
+  // Fewer far groups than this between two near ones are handed on with them.
+  static constexpr std::uint32_t kMinGap = 2;
   std::vector<float> glo_[3], ghi_[3];     // the box of every group, run by run (SoA)
   std::vector<std::uint32_t> group_begin_;  // first group of each run; runs + 1 entries
 

@@ -139,7 +139,7 @@ TEST(SpatialIndex, EverySpanStartsAtAMultipleOf16PointsIntoItsRun) {
   auto c = testing::kinect_table_cloud(320, 240, true, 7);
   std::vector<std::uint8_t> slot(c.size());
   for (std::size_t i = 0; i < c.size(); ++i) slot[i] = static_cast<std::uint8_t>(c.label[i]);
-  const float cell = 0.05f, inv = 1.0f / cell;
+  const float cell = 0.1f, inv = 1.0f / cell;  // cells of ~1,000 points: runs long enough to be cut
   Eigen::Vector3f lo = Eigen::Vector3f::Constant(std::numeric_limits<float>::max());
   for (const auto& p : c.p_m)
     if (p.allFinite()) lo = lo.cwiseMin(p);
@@ -192,7 +192,7 @@ TEST(SpatialIndex, EverySpanStartsAtAMultipleOf16PointsIntoItsRun) {
     EXPECT_EQ(sink.broken, 0) << "q " << q.transpose() << " r " << r;
     mid_run += sink.mid_run;
   }
-  EXPECT_GT(mid_run, 100);  // the queries do skip groups: spans begin inside runs
+  EXPECT_GT(mid_run, 100) << mid_run;  // the queries do skip groups: spans begin inside runs
 }
 
 TEST(SpatialIndex, UnknownBackendNameIsAnInputError) {
