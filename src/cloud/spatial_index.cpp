@@ -55,7 +55,10 @@ inline std::uint64_t hash_key(std::uint64_t k) { return k * 0x9E3779B97F4A7C15ul
 
 class VoxelHashIndex final : public SpatialIndex {
  public:
-  explicit VoxelHashIndex(double cell_m) : cell_m_(static_cast<float>(cell_m)), inv_cell_(1.0f / static_cast<float>(cell_m)) {}
+  explicit VoxelHashIndex(double cell_m)
+      : cell_m_(static_cast<float>(cell_m)),
+        inv_cell_(1.0f / static_cast<float>(cell_m)),
+        group_r2_max_(static_cast<float>((0.75 * cell_m) * (0.75 * cell_m))) {}
 
   IndexBuildStats build(const std::vector<Eigen::Vector3f>& p_m, const std::vector<std::uint8_t>& slot) override {
     IndexBuildStats st;
@@ -369,7 +372,9 @@ class VoxelHashIndex final : public SpatialIndex {
     // are bit-identical to those of the whole run), and the points of skipped groups are ones
     // within_radius() rejects, which add nothing to any sink.
     const std::uint32_t g0 = group_begin_[run], g1 = group_begin_[run + 1];
-    if (g1 - g0 <= kWholeGroups) {  // a short run: the per-point test costs less than the groups'
+    // A short run, or a sphere about the cell's size (a guidance query: most of a cut run's groups
+    // are near it): the per-point test costs less than the groups'.
+    if (g1 - g0 <= kWholeGroups || r2 > group_r2_max_) {
       sink.candidates(s, &x_[b], &y_[b], &z_[b], &idx_[b], e - b, q, r2);
       return;
     }
@@ -426,6 +431,7 @@ class VoxelHashIndex final : public SpatialIndex {
   static constexpr int kRecentBits = 8;
   static constexpr std::size_t kRecent = std::size_t{1} << kRecentBits;
   float cell_m_, inv_cell_;
+  float group_r2_max_;  // squared radius beyond which a query takes cut runs whole: (0.75 cell)^2
   Eigen::Vector3f origin_ = Eigen::Vector3f::Zero();
   int n_slots_ = 1;
   std::size_t n_cells_ = 0;
