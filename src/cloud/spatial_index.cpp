@@ -10,6 +10,10 @@
 
 #include "core/error.hpp"
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace pcavr::cloud {
 
 std::string backend_name(IndexBackend b) {
@@ -391,7 +395,22 @@ class VoxelHashIndex final : public SpatialIndex {
       const float* lx = &glo_[0][c0], *ly = &glo_[1][c0], *lz = &glo_[2][c0];
       const float* hx = &ghi_[0][c0], *hy = &ghi_[1][c0], *hz = &ghi_[2][c0];
       const float qx = q.x(), qy = q.y(), qz = q.z();
-      for (std::uint32_t i = 0; i < m; ++i) {
+      std::uint32_t i = 0;
+#if defined(__SSE2__)
+      {  // four groups a step (GCC does not vectorise the scalar form: the max is a branch to it)
+        const __m128 vqx = _mm_set1_ps(qx), vqy = _mm_set1_ps(qy), vqz = _mm_set1_ps(qz), vr2 = _mm_set1_ps(r2s);
+        const __m128 zero = _mm_setzero_ps();
+        for (; i + 4 <= m; i += 4) {
+          const __m128 gx = _mm_max_ps(zero, _mm_max_ps(_mm_sub_ps(_mm_loadu_ps(lx + i), vqx), _mm_sub_ps(vqx, _mm_loadu_ps(hx + i))));
+          const __m128 gy = _mm_max_ps(zero, _mm_max_ps(_mm_sub_ps(_mm_loadu_ps(ly + i), vqy), _mm_sub_ps(vqy, _mm_loadu_ps(hy + i))));
+          const __m128 gz = _mm_max_ps(zero, _mm_max_ps(_mm_sub_ps(_mm_loadu_ps(lz + i), vqz), _mm_sub_ps(vqz, _mm_loadu_ps(hz + i))));
+          const __m128 d2 = _mm_add_ps(_mm_add_ps(_mm_mul_ps(gx, gx), _mm_mul_ps(gy, gy)), _mm_mul_ps(gz, gz));
+          const int bits = _mm_movemask_ps(_mm_cmple_ps(d2, vr2));
+          for (int k = 0; k < 4; ++k) near[i + k] = static_cast<std::uint8_t>(bits >> k & 1);
+        }
+      }
+#endif
+      for (; i < m; ++i) {
         const float gx = std::max(0.0f, std::max(lx[i] - qx, qx - hx[i]));
         const float gy = std::max(0.0f, std::max(ly[i] - qy, qy - hy[i]));
         const float gz = std::max(0.0f, std::max(lz[i] - qz, qz - hz[i]));
