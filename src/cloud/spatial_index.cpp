@@ -371,10 +371,10 @@ class VoxelHashIndex final : public SpatialIndex {
       return;
     }
     // The sphere cuts the run: the spans of neighbouring groups it reaches are handed on as
-    // candidates, the groups it misses skipped. Every span starts at a multiple of kGroup in the run, so a point keeps its
-    // position modulo 16 within what the sink sees (the implicit-surface kernel's lane: its sums
-    // are bit-identical to those of the whole run), and the points of skipped groups are ones
-    // within_radius() rejects, which add nothing to any sink.
+    // candidates, the groups it misses skipped. Every span starts at a multiple of kGroup in the
+    // run, so a point keeps its position modulo 16 within what the sink sees (the implicit-surface
+    // kernel's lane: its sums are bit-identical to those of the whole run), and the points of
+    // skipped groups are ones within_radius() rejects, which add nothing to any sink.
     const std::uint32_t g0 = group_begin_[run], g1 = group_begin_[run + 1];
     // A short run, or a sphere about the cell's size (a guidance query: most of a cut run's groups
     // are near it): the per-point test costs less than the groups'.
@@ -382,7 +382,7 @@ class VoxelHashIndex final : public SpatialIndex {
       sink.candidates(s, &x_[b], &y_[b], &z_[b], &idx_[b], e - b, q, r2);
       return;
     }
-    // The groups' nearness first, a chunk at a time in one vectorisable pass over their boxes
+    // The groups' nearness first, a chunk at a time in one vectorised pass over their boxes
     // (SoA), then the spans of near groups. A gap of fewer than kMinGap far groups stays in its
     // span: handing on a span costs the sink more than testing a few more points.
     const float r2s = r2 * 1.0001f + 1e-12f;
