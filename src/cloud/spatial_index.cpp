@@ -10,6 +10,10 @@
 
 #include "core/error.hpp"
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace pcavr::cloud {
 
 std::string backend_name(IndexBackend b) {
@@ -55,7 +59,10 @@ inline std::uint64_t hash_key(std::uint64_t k) { return k * 0x9E3779B97F4A7C15ul
 
 class VoxelHashIndex final : public SpatialIndex {
  public:
-  explicit VoxelHashIndex(double cell_m) : cell_m_(static_cast<float>(cell_m)), inv_cell_(1.0f / static_cast<float>(cell_m)) {}
+  explicit VoxelHashIndex(double cell_m)
+      : cell_m_(static_cast<float>(cell_m)),
+        inv_cell_(1.0f / static_cast<float>(cell_m)),
+        group_r2_max_(static_cast<float>((0.75 * cell_m) * (0.75 * cell_m))) {}
 
   IndexBuildStats build(const std::vector<Eigen::Vector3f>& p_m, const std::vector<std::uint8_t>& slot) override {
     IndexBuildStats st;
@@ -166,20 +173,45 @@ class VoxelHashIndex final : public SpatialIndex {
         I[at] = static_cast<std::uint32_t>(i);
       }
     }
-    // Pass 4: the tight box of every run. On a surface it is much thinner than its cell, so a query
-    // skips, or takes whole without the per-point test, far more runs than cell bounds allow.
+    // Pass 4: the tight box of every run and of every aligned group of kGroup points in it. On a
+    // surface a run's box is much thinner than its cell, so a query skips, or takes whole without
+    // the per-point test, far more runs than cell bounds allow; a run the sphere cuts is visited
+    // group by group (an organised cloud's group is a piece of one pixel row), so the points
+    // handed on as candidates are about those near the sphere, not the whole cell's.
     box_.resize(runs);
+    group_begin_.resize(runs + 1);
+    {
+      const std::uint32_t* begin = run_begin_.data();
+      std::uint32_t groups = 0;
+      for (std::size_t r = 0; r < runs; ++r) {
+        group_begin_[r] = groups;
+        groups += (begin[r + 1] - begin[r] + kGroup - 1) / kGroup;
+      }
+      group_begin_[runs] = groups;
+      for (int k = 0; k < 3; ++k) glo_[k].resize(groups), ghi_[k].resize(groups);
+    }
     {
       const float* X = x_.data();
       const float* Y = y_.data();
       const float* Z = z_.data();
       const std::uint32_t* begin = run_begin_.data();
+      float* lo[3] = {glo_[0].data(), glo_[1].data(), glo_[2].data()};
+      float* hi[3] = {ghi_[0].data(), ghi_[1].data(), ghi_[2].data()};
       for (std::size_t r = 0; r < runs; ++r) {
         Box bx;
-        for (std::uint32_t j = begin[r]; j < begin[r + 1]; ++j) {
-          bx.lo[0] = std::min(bx.lo[0], X[j]), bx.hi[0] = std::max(bx.hi[0], X[j]);
-          bx.lo[1] = std::min(bx.lo[1], Y[j]), bx.hi[1] = std::max(bx.hi[1], Y[j]);
-          bx.lo[2] = std::min(bx.lo[2], Z[j]), bx.hi[2] = std::max(bx.hi[2], Z[j]);
+        std::uint32_t g = group_begin_[r];
+        for (std::uint32_t j0 = begin[r]; j0 < begin[r + 1]; j0 += kGroup, ++g) {
+          Box gb;
+          const std::uint32_t j1 = std::min(begin[r + 1], j0 + kGroup);
+          for (std::uint32_t j = j0; j < j1; ++j) {
+            gb.lo[0] = std::min(gb.lo[0], X[j]), gb.hi[0] = std::max(gb.hi[0], X[j]);
+            gb.lo[1] = std::min(gb.lo[1], Y[j]), gb.hi[1] = std::max(gb.hi[1], Y[j]);
+            gb.lo[2] = std::min(gb.lo[2], Z[j]), gb.hi[2] = std::max(gb.hi[2], Z[j]);
+          }
+          for (int k = 0; k < 3; ++k) {
+            lo[k][g] = gb.lo[k], hi[k][g] = gb.hi[k];
+            bx.lo[k] = std::min(bx.lo[k], gb.lo[k]), bx.hi[k] = std::max(bx.hi[k], gb.hi[k]);
+          }
         }
         box_[r] = bx;
       }
@@ -313,29 +345,90 @@ class VoxelHashIndex final : public SpatialIndex {
     }
   }
 
+  // Where a box lies against the sphere, with slack either way (the exact test stays per point).
+  enum class Overlap { kMiss, kCut, kInside };
+  struct Box;
+  static Overlap overlap(const Box& bx, const Eigen::Vector3f& q, float r2) {
+    float gap2 = 0, far2 = 0;
+    for (int k = 0; k < 3; ++k) {
+      const float lo = bx.lo[k] - q[k], hi = q[k] - bx.hi[k];
+      const float g = std::max(0.0f, std::max(lo, hi));
+      const float f = std::max(std::abs(lo), std::abs(hi));
+      gap2 += g * g;
+      far2 += f * f;
+    }
+    if (gap2 > r2 * 1.0001f + 1e-12f) return Overlap::kMiss;
+    return far2 < r2 * 0.9999f - 1e-12f ? Overlap::kInside : Overlap::kCut;
+  }
+
   void visit_run(std::size_t run, std::uint8_t s, const Eigen::Vector3f& q, float r2, NeighbourSink& sink, bool inside) const {
     const std::uint32_t b = run_begin_[run], e = run_begin_[run + 1];
     if (b == e) return;
-    bool whole = inside;
-    if (!whole) {
-      // The run's box against the sphere, with slack (the exact test stays per point).
-      const Box& bx = box_[run];
-      float gap2 = 0, far2 = 0;
-      for (int k = 0; k < 3; ++k) {
-        const float lo = bx.lo[k] - q[k], hi = q[k] - bx.hi[k];
-        const float g = std::max(0.0f, std::max(lo, hi));
-        const float f = std::max(std::abs(lo), std::abs(hi));
-        gap2 += g * g;
-        far2 += f * f;
-      }
-      if (gap2 > r2 * 1.0001f + 1e-12f) return;
-      whole = far2 < r2 * 0.9999f - 1e-12f;
-    }
-    if (whole) {
+    const Overlap o = inside ? Overlap::kInside : overlap(box_[run], q, r2);
+    if (o == Overlap::kMiss) return;
+    if (o == Overlap::kInside) {
       sink.block(s, &x_[b], &y_[b], &z_[b], &idx_[b], e - b);
-    } else {
-      sink.candidates(s, &x_[b], &y_[b], &z_[b], &idx_[b], e - b, q, r2);
+      return;
     }
+    // The sphere cuts the run: the spans of neighbouring groups it reaches are handed on as
+    // candidates, the groups it misses skipped. Every span starts at a multiple of kGroup in the
+    // run, so a point keeps its position modulo 16 within what the sink sees (the implicit-surface
+    // kernel's lane: its sums are bit-identical to those of the whole run), and the points of
+    // skipped groups are ones within_radius() rejects, which add nothing to any sink.
+    const std::uint32_t g0 = group_begin_[run], g1 = group_begin_[run + 1];
+    // A short run, or a sphere about the cell's size (a guidance query: most of a cut run's groups
+    // are near it): the per-point test costs less than the groups'.
+    if (g1 - g0 <= kWholeGroups || r2 > group_r2_max_) {
+      sink.candidates(s, &x_[b], &y_[b], &z_[b], &idx_[b], e - b, q, r2);
+      return;
+    }
+    // The groups' nearness first, a chunk at a time in one vectorised pass over their boxes
+    // (SoA), then the spans of near groups. A gap of fewer than kMinGap far groups stays in its
+    // span: handing on a span costs the sink more than testing a few more points.
+    const float r2s = r2 * 1.0001f + 1e-12f;
+    constexpr std::uint32_t kChunk = 64;
+    std::uint8_t near[kChunk];
+    bool has_span = false;
+    std::uint32_t span_b = b, span_e = b;
+    for (std::uint32_t c0 = g0; c0 < g1; c0 += kChunk) {
+      const std::uint32_t m = std::min(kChunk, g1 - c0);
+      const float* lx = &glo_[0][c0], *ly = &glo_[1][c0], *lz = &glo_[2][c0];
+      const float* hx = &ghi_[0][c0], *hy = &ghi_[1][c0], *hz = &ghi_[2][c0];
+      const float qx = q.x(), qy = q.y(), qz = q.z();
+      std::uint32_t i = 0;
+#if defined(__SSE2__)
+      {  // four groups a step (GCC does not vectorise the scalar form: the max is a branch to it)
+        const __m128 vqx = _mm_set1_ps(qx), vqy = _mm_set1_ps(qy), vqz = _mm_set1_ps(qz), vr2 = _mm_set1_ps(r2s);
+        const __m128 zero = _mm_setzero_ps();
+        for (; i + 4 <= m; i += 4) {
+          const __m128 gx = _mm_max_ps(zero, _mm_max_ps(_mm_sub_ps(_mm_loadu_ps(lx + i), vqx), _mm_sub_ps(vqx, _mm_loadu_ps(hx + i))));
+          const __m128 gy = _mm_max_ps(zero, _mm_max_ps(_mm_sub_ps(_mm_loadu_ps(ly + i), vqy), _mm_sub_ps(vqy, _mm_loadu_ps(hy + i))));
+          const __m128 gz = _mm_max_ps(zero, _mm_max_ps(_mm_sub_ps(_mm_loadu_ps(lz + i), vqz), _mm_sub_ps(vqz, _mm_loadu_ps(hz + i))));
+          const __m128 d2 = _mm_add_ps(_mm_add_ps(_mm_mul_ps(gx, gx), _mm_mul_ps(gy, gy)), _mm_mul_ps(gz, gz));
+          const int bits = _mm_movemask_ps(_mm_cmple_ps(d2, vr2));
+          for (int k = 0; k < 4; ++k) near[i + k] = static_cast<std::uint8_t>(bits >> k & 1);
+        }
+      }
+#endif
+      for (; i < m; ++i) {
+        const float gx = std::max(0.0f, std::max(lx[i] - qx, qx - hx[i]));
+        const float gy = std::max(0.0f, std::max(ly[i] - qy, qy - hy[i]));
+        const float gz = std::max(0.0f, std::max(lz[i] - qz, qz - hz[i]));
+        near[i] = gx * gx + gy * gy + gz * gz <= r2s;
+      }
+      for (std::uint32_t i = 0; i < m; ++i) {
+        if (!near[i]) continue;
+        const std::uint32_t j = b + (c0 - g0 + i) * kGroup, je = std::min(e, j + kGroup);
+        if (has_span && j - span_e < kMinGap * kGroup) {
+          span_e = je;
+          continue;
+        }
+        if (has_span) sink.candidates(s, &x_[span_b], &y_[span_b], &z_[span_b], &idx_[span_b], span_e - span_b, q, r2);
+        has_span = true;
+        span_b = j, span_e = je;
+      }
+    }
+    if (has_span) sink.candidates(s, &x_[span_b], &y_[span_b], &z_[span_b], &idx_[span_b], span_e - span_b, q, r2);
   }
 
   // Axis-aligned bounds of one run's points (empty: lo > hi).
@@ -344,11 +437,20 @@ class VoxelHashIndex final : public SpatialIndex {
     float hi[3] = {-std::numeric_limits<float>::max(), -std::numeric_limits<float>::max(), -std::numeric_limits<float>::max()};
   };
   std::vector<Box> box_;
+  // Points per group: a multiple of the implicit-surface kernel's 16 lanes (see visit_run).
+  static constexpr std::uint32_t kGroup = 16;
+  // A cut run of at most this many groups is handed on whole.
+  static constexpr std::uint32_t kWholeGroups = 8;
+  // Fewer far groups than this between two near ones are handed on with them.
+  static constexpr std::uint32_t kMinGap = 2;
+  std::vector<float> glo_[3], ghi_[3];     // the box of every group, run by run (SoA)
+  std::vector<std::uint32_t> group_begin_;  // first group of each run; runs + 1 entries
 
   static constexpr std::uint64_t kEmptyKey = ~0ull;
   static constexpr int kRecentBits = 8;
   static constexpr std::size_t kRecent = std::size_t{1} << kRecentBits;
   float cell_m_, inv_cell_;
+  float group_r2_max_;  // squared radius beyond which a query takes cut runs whole: (0.75 cell)^2
   Eigen::Vector3f origin_ = Eigen::Vector3f::Zero();
   int n_slots_ = 1;
   std::size_t n_cells_ = 0;
