@@ -1,6 +1,8 @@
 #include "dataset/episode.hpp"
 
 #include <algorithm>
+#include <iterator>
+#include <optional>
 #include <chrono>
 #include <memory>
 #include <filesystem>
@@ -46,6 +48,29 @@ std::string scaled_kinect_config(const std::string& base, double scale, const fs
   return file.string();
 }
 
+// A press task's row (paper 001): affRLS's estimate and forgetting factor, the contact forces,
+// the estimator's and the renderer's state (teleop::ContactSignals).
+std::vector<Field> press_fields() {
+  const char* axis = "along the press axis (base z), pressing positive";
+  return {field("press_mass_hat_kg", "kg", "-", "affRLS's m (paper 001 eq. 14)", 1),
+          field("press_damping_hat_Ns_per_m", "N s/m", "-", "affRLS's b (paper 001 eq. 14)", 1),
+          field("press_stiffness_hat_N_per_m", "N/m", "-", "affRLS's k (paper 001 eq. 14)", 1),
+          field("press_forgetting_factor", "1", "-", "affRLS's lambda (paper 001 eq. 18 and its algorithm)", 1),
+          field("press_force_true_N", "N", "base", std::string("exact tool-plate contact force (MuJoCo), ") + axis, 1),
+          field("press_force_measured_N", "N", "base", std::string("conditioned wrist F/T force given to affRLS (0 out of contact), ") + axis, 1),
+          field("press_force_rendered_N", "N", "base",
+                std::string("contact force rendered to the operator before the device scale (press.force_scale), ") + axis, 1),
+          field("press_touching", "1", "-", "the slave's onset detector holds contact", 1, true),
+          field("press_estimating", "1", "-", "the conditioned force is above release: affRLS updates", 1, true),
+          field("press_rendering", "1", "-", "the master renders the contact in place of the constraints' force", 1, true)};
+}
+
+void record_press(std::vector<Field>& f, std::size_t first, const teleop::ContactSignals& c) {
+  const double v[] = {c.theta_hat.x(), c.theta_hat.y(), c.theta_hat.z(), c.lambda,    c.f_true_N,
+                      c.f_measured_N,  c.f_rendered_N,  c.touching ? 1.0 : 0.0, c.in_contact ? 1.0 : 0.0, c.rendering ? 1.0 : 0.0};
+  for (std::size_t k = 0; k < std::size(v); ++k) f[first + k].data.push_back(v[k]);
+}
+
 struct Recorder {
   std::vector<Field> f;
   Recorder() {
@@ -66,6 +91,11 @@ struct Recorder {
          field("proxy_in_contact", "1", "-", "the constraint engine holds the proxy on a surface", 1, true),
          field("arm_in_contact", "1", "-", "any arm link touches the environment (MuJoCo contact)", 1, true),
          field("collision", "1", "-", "the arm touches the environment, the task's target excluded", 1, true)};
+  }
+  std::size_t press_first = 0;  // index of the first press field (press tasks)
+  void add_press() {
+    press_first = f.size();
+    for (auto& p : press_fields()) f.push_back(std::move(p));
   }
   Field& operator[](std::size_t i) { return f[i]; }
 };
@@ -102,7 +132,12 @@ void record_row(EpisodeData& e, Recorder& rec, const std::vector<double>& state_
   rec[16].data.push_back(t.collision ? 1 : 0);
   const Vec3 target = s.slave.rig->controller().target_m();
   e.actions.insert(e.actions.end(), {target.x(), target.y(), target.z(), t.f_device_N.x(), t.f_device_N.y(), t.f_device_N.z()});
-  const bool near = sc.task.kind != teleop::TaskKind::kFree && (t.ree_m - e.goal_m).norm() <= sc.task.tolerance_m;
+  const std::optional<teleop::ContactSignals> press = s.task->contact_signals();
+  if (press) record_press(rec.f, rec.press_first, *press);
+  // Reward: the task's success condition this row (reach: the tool within tolerance of the goal;
+  // press: the contact rendered; free: none).
+  bool near = sc.task.kind == teleop::TaskKind::kReach && (t.ree_m - e.goal_m).norm() <= sc.task.tolerance_m;
+  if (sc.task.kind == teleop::TaskKind::kPress) near = press && press->rendering;
   e.rewards.push_back(near ? 1 : 0);
   e.dones.push_back(0);
   ++e.rows;
@@ -114,7 +149,7 @@ void finish_episode(EpisodeData& e, const teleop::RunResult& r, const teleop::Sc
     e.events.insert(e.events.end(), {ev.start_s, ev.end_s, ev.peak_penetration_m, ev.peak_normal_force_N});
     e.event_bodies.push_back(ev.env_body);
   }
-  e.success = sc.task.kind == teleop::TaskKind::kFree ? r.metrics.collisions == 0 : r.metrics.reached;
+  e.success = sc.task.kind == teleop::TaskKind::kFree ? r.metrics.collisions == 0 : r.metrics.reached;  // press: the contact rendered for the dwell
   Json mj = Json::object();
   for (const auto& [k, v] : teleop::metric_values(r.metrics))
     if (k != "missed_deadlines") mj[k] = v;  // wall-clock dependent
@@ -143,8 +178,9 @@ std::string env_args_json(const DatasetSpec& spec) {
 namespace {
 
 teleop::Scenario episode_scenario(const DatasetSpec& spec, const EpisodePlan& plan) {
-  const fs::path base = resolve_data_path(spec.scenario);
-  if (!fs::exists(base)) throw InputError(spec.file + ": scenario: '" + spec.scenario + "' not found");
+  const fs::path base = resolve_data_path(plan.scenario);
+  if (!fs::exists(base))
+    throw InputError(spec.file + (plan.task == "press" ? ": tasks.press.scenario: '" : ": scenario: '") + plan.scenario + "' not found");
   try {
     return teleop::load_scenario(base.string(), plan.overrides);
   } catch (const InputError& err) {
@@ -157,7 +193,8 @@ teleop::Scenario episode_scenario(const DatasetSpec& spec, const EpisodePlan& pl
 
 void check_episode_inputs(const DatasetSpec& spec) {
   // Every (task, environment, profile) slot appears within the first T * E * P episodes.
-  const int slots = static_cast<int>(((spec.tasks.reach ? spec.tasks.reach->targets.size() : 0) + (spec.tasks.free ? 1 : 0)) *
+  const int slots = static_cast<int>(((spec.tasks.reach ? spec.tasks.reach->targets.size() : 0) + (spec.tasks.free ? 1 : 0) +
+                                      (spec.tasks.press ? 1 : 0)) *
                                      spec.environments.size() * spec.operators.profiles.size());
   std::vector<std::string> scenes;
   for (int i = 0; i < std::min(spec.episodes, slots); ++i) {
@@ -168,7 +205,7 @@ void check_episode_inputs(const DatasetSpec& spec) {
     try {
       nominal_world(scene);
     } catch (const InputError& err) {
-      throw InputError(spec.file + ": scenario " + spec.scenario + ": " + err.what());
+      throw InputError(spec.file + ": scenario " + plan_episode(spec, i).scenario + ": " + err.what());
     }
   }
 }
@@ -180,7 +217,19 @@ EpisodeData run_episode(const DatasetSpec& spec, int index, const std::string& w
   e.decimation = spec.record.decimation;
   teleop::Scenario sc = episode_scenario(spec, e.plan);
   e.scenario_name = sc.name;
-  e.world = generate_world(spec, resolve_data_path(sc.scene).string(), e.plan.world_seed, work_dir + "_check");
+  const std::string scene = resolve_data_path(sc.scene).string();
+  e.world = generate_world(spec, scene, e.plan.world_seed, work_dir + "_check");
+  if (e.world.draw.has_plate && sc.task.kind == teleop::TaskKind::kPress) {
+    // The plate the run simulates is the world's: drawn, or (not randomised) the scenario's.
+    if (spec.randomize.enabled) {
+      sc.press.plate = {e.world.draw.plate_mass_kg, e.world.draw.plate_damping_Ns_per_m, e.world.draw.plate_stiffness_N_per_m};
+    } else {
+      e.world.draw.plate_mass_kg = sc.press.plate.mass_kg;
+      e.world.draw.plate_damping_Ns_per_m = sc.press.plate.damping_Ns_per_m;
+      e.world.draw.plate_stiffness_N_per_m = sc.press.plate.stiffness_N_per_m;
+      e.world.mjcf = world_mjcf(scene, e.world.draw);
+    }
+  }
   const ModelDir dir(work_dir, e.world.mjcf, scene_textures_dir());
   sc.scene = dir.xml().string();
   if (sc.cloud.source == teleop::CloudSource::kKinect && spec.randomize.enabled)
@@ -205,6 +254,7 @@ EpisodeData run_episode(const DatasetSpec& spec, int index, const std::string& w
   e.dt_s = loop.model.dt_s;
   e.goal_m = s.task->goal_m();
   Recorder rec;
+  if (s.task->contact_signals()) rec.add_press();
   std::unique_ptr<CameraRecorder> camera;
   if (cam.enabled) camera = std::make_unique<CameraRecorder>(world, cam_config, cam.rate_hz, cam.cloud, cam.true_labels, e.plan.world_seed);
   std::vector<double> state_row(static_cast<std::size_t>(1 + e.nq + e.nv));

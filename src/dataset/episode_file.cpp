@@ -106,6 +106,11 @@ void write_body(H5File& f, const DatasetSpec& spec, const EpisodeData& e) {
   f.attr(g, "physics_dt_s", e.dt_s);
   f.attr(g, "decimation", static_cast<long long>(e.decimation));
   f.attr(g, "control_rate_hz", 1.0 / (e.dt_s * e.decimation));
+  if (e.world.draw.has_plate) {  // the press plate as simulated (replay sets it as the run did)
+    f.attr(g, "plate_mass_kg", e.world.draw.plate_mass_kg);
+    f.attr(g, "plate_damping_Ns_per_m", e.world.draw.plate_damping_Ns_per_m);
+    f.attr(g, "plate_stiffness_N_per_m", e.world.draw.plate_stiffness_N_per_m);
+  }
   f.attr(g, "goal_pos_m", Json(Json::Array{e.goal_m.x(), e.goal_m.y(), e.goal_m.z()}).dump(0));
   const std::size_t T = e.rows;
   f.write(g + "/states", e.states, {T, static_cast<std::size_t>(1 + e.nq + e.nv)});
@@ -116,7 +121,7 @@ void write_body(H5File& f, const DatasetSpec& spec, const EpisodeData& e) {
   f.attr(g + "/actions", "unit", std::string("m, N"));
   f.attr(g + "/actions", "frame", std::string("base"));
   f.write(g + "/rewards", e.rewards, {T});
-  f.attr(g + "/rewards", "columns", "1 while the tool centre is within the task tolerance of the goal (reach), else 0");
+  f.attr(g + "/rewards", "columns", "1 while the tool centre is within the task tolerance of the goal (reach), while the contact is rendered (press), else 0");
   std::vector<std::uint8_t> dones(e.dones.begin(), e.dones.end());
   f.write(g + "/dones", H5Type::kU8, dones.data(), {T});
   f.group(g + "/obs");

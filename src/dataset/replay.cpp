@@ -5,8 +5,10 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <memory>
 #include <sstream>
 
+#include "contact/contact_cell.hpp"
 #include "core/error.hpp"
 #include "dataset/contact_force.hpp"
 #include "dataset/episode_file.hpp"
@@ -26,6 +28,12 @@ ReplayReport replay_demo(const std::string& file, int index) {
   const ModelDir dir(fs::temp_directory_path() / ("pcavr_replay_" + std::to_string(::getpid())), f.attr_string(g, "model_file"),
                      scene_textures_dir());
   sim::World world = sim::World::load(dir.xml().string());
+  std::unique_ptr<contact::ContactCell> plate;
+  if (f.has_attr(g, "plate_stiffness_N_per_m")) {  // a press world: the plate's model fields as the run set them
+    plate = std::make_unique<contact::ContactCell>(world);
+    plate->set_plate({f.attr_double(g, "plate_mass_kg"), f.attr_double(g, "plate_damping_Ns_per_m"),
+                      f.attr_double(g, "plate_stiffness_N_per_m")});
+  }
   const mjModel* m = world.model();
   mjData* d = world.data();
   const auto sd = f.dims(g + "/states");

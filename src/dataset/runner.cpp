@@ -1,9 +1,6 @@
 #include "dataset/runner.hpp"
 
 #include <signal.h>
-#include <sys/mman.h>
-#include <sys/prctl.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -11,11 +8,11 @@
 #include <chrono>
 #include <cstdio>
 #include <fstream>
-#include <new>
 
 #include "core/error.hpp"
 #include "core/files.hpp"
 #include "core/json.hpp"
+#include "core/worker_pool.hpp"
 #include "dataset/episode.hpp"
 #include "dataset/episode_file.hpp"
 #include "dataset/h5.hpp"
@@ -60,7 +57,6 @@ void remove_stale_temporaries(const fs::path& episodes) {
 }
 
 struct Shared {
-  std::atomic<int> next{0};
   std::atomic<long> redraws{0};
   std::atomic<long> samples{0};
   std::atomic<long long> bytes{0};
@@ -102,52 +98,21 @@ void run_one(const DatasetSpec& spec, const fs::path& dir, int index, Shared& sh
                  e.world.draw.redraws, e.wall_s);
 }
 
-void worker(const DatasetSpec& spec, const fs::path& dir, const std::vector<int>& pending, Shared& sh, bool progress) {
-  int code = 0;
-  try {
-    for (;;) {
-      const int k = sh.next++;
-      if (k >= static_cast<int>(pending.size())) break;
-      run_one(spec, dir, pending[static_cast<std::size_t>(k)], sh, static_cast<int>(pending.size()), progress);
-    }
-  } catch (const InputError& e) {
-    std::fprintf(stderr, "pcavr dataset: error: %s\n", e.what());
-    code = 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "pcavr dataset: error: %s\n", e.what());
-    code = 3;
-  }
-  std::fflush(nullptr);
-  ::_exit(code);
-}
-
-void run_in_workers(const DatasetSpec& spec, const fs::path& dir, const std::vector<int>& pending, Shared* sh, int workers,
+// The pending episodes in worker processes (core/worker_pool.hpp): an InputError ends a worker
+// with exit code 2, anything else with 3.
+void run_in_workers(const DatasetSpec& spec, const fs::path& dir, const std::vector<int>& pending, Shared& sh, int workers,
                     bool progress) {
-  const pid_t parent = ::getpid();
-  std::fflush(nullptr);
-  std::vector<pid_t> pids;
-  for (int w = 0; w < workers; ++w) {
-    const pid_t pid = ::fork();
-    if (pid < 0) {
-      for (pid_t p : pids) ::kill(p, SIGKILL);
-      throw RuntimeError("dataset: cannot start a worker process");
-    }
-    if (pid == 0) {
-      ::prctl(PR_SET_PDEATHSIG, SIGKILL);
-      if (::getppid() != parent) ::_exit(3);
-      worker(spec, dir, pending, *sh, progress);
-    }
-    pids.push_back(pid);
-  }
-  int worst = 0;
-  for (pid_t p : pids) {
-    int status = 0;
-    ::waitpid(p, &status, 0);
-    const int code = WIFEXITED(status) ? WEXITSTATUS(status) : 3;
-    worst = std::max(worst, code);
-  }
-  if (worst == 2) throw InputError(spec.file + ": an episode's input was rejected (message above); finished episodes are kept");
-  if (worst != 0) throw RuntimeError("dataset: a worker process failed (message above); finished episodes are kept");
+  WorkerPoolOptions po;
+  po.workers = workers;
+  po.on_error = [](const std::exception& e) {
+    std::fprintf(stderr, "pcavr dataset: error: %s\n", e.what());
+    return dynamic_cast<const InputError*>(&e) ? 2 : 3;
+  };
+  const int n = static_cast<int>(pending.size());
+  const WorkerPoolResult r =
+      run_worker_pool(pending.size(), [&](std::size_t k) { run_one(spec, dir, pending[k], sh, n, progress); }, po);
+  if (r.worst_exit == 2) throw InputError(spec.file + ": an episode's input was rejected (message above); finished episodes are kept");
+  if (r.worst_exit != 0) throw RuntimeError("dataset: a worker process failed (message above); finished episodes are kept");
 }
 
 // A shard's preview and TUM folder of episode `index`, when it has them (before the episode file).
@@ -242,25 +207,17 @@ DatasetRunReport run_dataset(const DatasetSpec& spec, const fs::path& dir, const
     else pending.push_back(i);
   }
   static_assert(std::atomic<long long>::is_always_lock_free);
-  void* mem = ::mmap(nullptr, sizeof(Shared), PROT_READ | PROT_WRITE, MAP_SHARED | MAP_ANONYMOUS, -1, 0);
-  if (mem == MAP_FAILED) throw RuntimeError("dataset: cannot map shared memory for the workers");
-  Shared* sh = new (mem) Shared();
+  const SharedBlock<Shared> sh;  // the workers' counters
   const int workers = std::min<int>(opt.jobs, static_cast<int>(pending.size()));
-  try {
-    if (workers <= 1) {
-      for (int i : pending) run_one(spec, dir, i, *sh, static_cast<int>(pending.size()), opt.progress);
-    } else {
-      run_in_workers(spec, dir, pending, sh, workers, opt.progress);
-    }
-  } catch (...) {
-    ::munmap(mem, sizeof(Shared));
-    throw;
+  if (workers <= 1) {
+    for (int i : pending) run_one(spec, dir, i, *sh, static_cast<int>(pending.size()), opt.progress);
+  } else {
+    run_in_workers(spec, dir, pending, *sh, workers, opt.progress);
   }
   rep.ran = sh->done.load();
   rep.redraws = sh->redraws.load();
   rep.samples = sh->samples.load();
   rep.bytes = static_cast<std::uintmax_t>(sh->bytes.load());
-  ::munmap(mem, sizeof(Shared));
   for (int i = 0; i < spec.episodes; ++i) rep.complete += fs::exists(episode_path(dir, i)) ? 1 : 0;
   if (rep.complete == rep.total) {
     assemble_dataset(spec, dir);

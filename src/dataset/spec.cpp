@@ -37,7 +37,7 @@ void check_interval(const YamlNode& root, const std::string& file, const std::st
 }
 
 void validate(const DatasetSpec& s, const YamlNode& root) {
-  if (!s.tasks.reach && !s.tasks.free) fail_at(root, s.file, {"tasks"}, "expected reach and/or free");
+  if (!s.tasks.reach && !s.tasks.free && !s.tasks.press) fail_at(root, s.file, {"tasks"}, "expected reach, free and/or press");
   if (s.tasks.reach && s.tasks.reach->targets.empty()) fail_at(root, s.file, {"tasks", "reach", "targets"}, "expected at least one target");
   if (s.tasks.free)
     for (int i = 0; i < 3; ++i)
@@ -63,7 +63,9 @@ void validate(const DatasetSpec& s, const YamlNode& root) {
       {"value", &r.value}, {"target_offset_m", &r.target_offset_m}, {"table_saturation", &r.table_saturation},
       {"table_value", &r.table_value}, {"table_hue_deg", &r.table_hue_deg}, {"light_offset_m", &r.light_offset_m},
       {"light_diffuse", &r.light_diffuse}, {"camera_offset_m", &r.camera_offset_m}, {"camera_rot_rad", &r.camera_rot_rad}, {"start_offset_m", &r.start_offset_m},
-      {"kinect_noise_scale", &r.kinect_noise_scale}, {"table_texture_contrast", &r.table_texture_contrast}};
+      {"kinect_noise_scale", &r.kinect_noise_scale}, {"table_texture_contrast", &r.table_texture_contrast},
+      {"plate_mass_kg", &r.plate_mass_kg}, {"plate_damping_Ns_per_m", &r.plate_damping_Ns_per_m},
+      {"plate_stiffness_N_per_m", &r.plate_stiffness_N_per_m}};
   for (const auto& [key, iv] : ranges) check_interval(root, s.file, key, *iv);
   if (r.obstacle_count.min < 0 || r.obstacle_count.max > 3)
     fail_at(root, s.file, {"randomize", "obstacle_count"}, "expected 0 <= min <= max <= 3 (red, green, blue)");
@@ -76,6 +78,9 @@ void validate(const DatasetSpec& s, const YamlNode& root) {
       if (std::string(key) == k) iv = p;
     if (iv->min < 0 || iv->max > 1) fail_at(root, s.file, {"randomize", k}, "expected within [0, 1]");
   }
+  if (r.plate_mass_kg.min <= 0) fail_at(root, s.file, {"randomize", "plate_mass_kg"}, "expected min > 0");
+  if (r.plate_damping_Ns_per_m.min < 0) fail_at(root, s.file, {"randomize", "plate_damping_Ns_per_m"}, "expected min >= 0");
+  if (r.plate_stiffness_N_per_m.min <= 0) fail_at(root, s.file, {"randomize", "plate_stiffness_N_per_m"}, "expected min > 0");
   if (r.table_saturation.max > 0.35)
     fail_at(root, s.file, {"randomize", "table_saturation"}, "expected max <= 0.35 (a saturated table would join a hue class)");
 }
@@ -146,12 +151,14 @@ EpisodePlan plan_episode(const DatasetSpec& s, int index) {
   if (s.tasks.reach)
     for (const auto& t : s.tasks.reach->targets) tasks.emplace_back("reach", t);
   if (s.tasks.free) tasks.emplace_back("free", "");
+  if (s.tasks.press) tasks.emplace_back("press", "plate");
   const std::size_t nt = tasks.size(), ne = s.environments.size(), np = s.operators.profiles.size();
   const std::size_t i = static_cast<std::size_t>(index);
   EpisodePlan p;
   p.index = index;
   p.task = tasks[i % nt].first;
   p.target = tasks[i % nt].second;
+  p.scenario = p.task == "press" ? s.tasks.press->scenario : s.scenario;
   const DatasetEnvironment& env = s.environments[(i / nt) % ne];
   p.environment = env.name;
   p.profile = s.operators.profiles[(i / (nt * ne)) % np];
@@ -167,6 +174,10 @@ EpisodePlan plan_episode(const DatasetSpec& s, int index) {
     o.push_back("task.target=" + p.target);
     o.push_back("duration_s=" + format_double(s.tasks.reach->duration_s));
     o.push_back("stop_when_done=true");
+  } else if (p.task == "press") {
+    o.push_back("task.kind=press");
+    o.push_back("duration_s=" + format_double(s.tasks.press->duration_s));
+    o.push_back("stop_when_done=false");
   } else {
     const FreeTasks& f = *s.tasks.free;
     o.push_back("task.kind=free");

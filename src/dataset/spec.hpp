@@ -51,13 +51,25 @@ struct FreeTasks {  // paper 000 Task I: a seeded random tour, scripted
   }
 };
 
+struct PressTasks {  // paper 001: press the MDS plate of the contact cell, its contact identified by affRLS
+  std::string scenario = "config/scenarios/paper001_press_env2.yaml";  // the press episodes' base scenario
+  double duration_s = 8.0;
+  template <class V>
+  void visit(V& v) {
+    v("scenario", scenario, "base scenario of the press episodes (a press task on a scene with the plate)");
+    v("duration_s", duration_s, "fixed episode time (s)", config::Range{0.01, 3600.0});
+  }
+};
+
 struct DatasetTasks {
   std::optional<ReachTasks> reach;
   std::optional<FreeTasks> free;
+  std::optional<PressTasks> press;
   template <class V>
   void visit(V& v) {
     v("reach", reach, "reach a target from S");
     v("free", free, "free tour for a fixed time");
+    v("press", press, "press the contact cell's plate (paper 001)");
   }
 };
 
@@ -99,6 +111,9 @@ struct Randomization {
   Interval camera_rot_rad{-0.02, 0.02};         // camera tilt and pan (about its own x and y axes)
   Interval start_offset_m{-0.03, 0.03};         // start site S x, y, z (the arm's start posture)
   Interval kinect_noise_scale{0.8, 1.25};       // scales the Kinect's depth noise
+  Interval plate_mass_kg{0.5, 2.0};             // press scenes: the plate's m, b, k (paper 001 eq. 14)
+  Interval plate_damping_Ns_per_m{5.0, 20.0};
+  Interval plate_stiffness_N_per_m{150.0, 600.0};
   double min_gap_m = 0.03;                      // between obstacle footprints, and target to obstacle
   double max_reach_m = 0.72;                    // horizontal distance of a target from the base
   template <class V>
@@ -125,6 +140,9 @@ struct Randomization {
     v("camera_rot_rad", camera_rot_rad, "camera tilt and pan about its own x and y axes (rad)");
     v("start_offset_m", start_offset_m, "start site x/y/z offset (m)");
     v("kinect_noise_scale", kinect_noise_scale, "Kinect depth noise factor");
+    v("plate_mass_kg", plate_mass_kg, "press plate mass (kg)");
+    v("plate_damping_Ns_per_m", plate_damping_Ns_per_m, "press plate damping (N s/m)");
+    v("plate_stiffness_N_per_m", plate_stiffness_N_per_m, "press plate stiffness (N/m)");
     v("min_gap_m", min_gap_m, "clearance between objects (m)", Range{0.0, 1.0});
     v("max_reach_m", max_reach_m, "largest horizontal target distance from the base (m)", Range{0.1, 2.0});
   }
@@ -171,7 +189,7 @@ struct DatasetSpec {
   int episodes = 10;
   std::string scenario = "config/scenarios/paper000_T2_env2.yaml";
   config::Assignments set;
-  DatasetTasks tasks{ReachTasks{}, std::nullopt};
+  DatasetTasks tasks{ReachTasks{}, std::nullopt, std::nullopt};
   std::vector<DatasetEnvironment> environments;
   DatasetOperators operators;
   Randomization randomize;
@@ -201,7 +219,8 @@ DatasetSpec parse_dataset_spec(const std::string& text, const std::string& name)
 // What episode i is: its task, target, environment, operator and the scenario overrides.
 struct EpisodePlan {
   int index = 0;
-  std::string task;         // reach | free
+  std::string task;         // reach | free | press
+  std::string scenario;     // the base scenario (the spec's, or the press tasks')
   std::string target;       // target body ("" for free)
   std::string environment;  // environment name
   std::string profile;      // simulated profile, "scripted" or "replay"

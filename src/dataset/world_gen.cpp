@@ -25,6 +25,9 @@ constexpr double kTableTop_m = -0.10;
 // The work table's top in the base frame (scenes/workcell.xml: centre -0.1, -0.2; half 0.55).
 constexpr double kTableCx = -0.1, kTableCy = -0.2, kTableHalf = 0.55;
 constexpr double kTargetRadius_m = 0.03;
+// A press world's start S at least this far above the plate's top: the probe's tip (10 mm around
+// the tool centre) starts 10 mm or more above it.
+constexpr double kPlateStartClearance_m = 0.02;
 
 struct ObstacleClass {
   const char* body;
@@ -148,7 +151,10 @@ WorldDraw nominal_world(const std::string& scene_path) {
   TiXmlDocument doc = parse_file(scene_path);
   TiXmlElement* root = doc.RootElement();
   WorldDraw w;
+  const bool has_obstacles = find(root, "body", kClasses[0].body) || find(root, "body", kClasses[1].body) ||
+                             find(root, "body", kClasses[2].body);
   for (const auto& c : kClasses) {
+    if (!has_obstacles) break;
     ObstacleDraw o;
     o.body = c.body;
     o.class_hue_deg = c.hue_deg;
@@ -169,6 +175,17 @@ WorldDraw nominal_world(const std::string& scene_path) {
   w.light_diffuse = vec3_attr(light, "diffuse").x();
   w.camera_pos_m = vec3_attr(need(root, "camera", "kinect", scene_path), "pos");
   w.start_m = vec3_attr(need(root, "site", "S", scene_path), "pos");
+  if (TiXmlElement* plate = find(root, "body", "plate")) {
+    TiXmlElement* joint = need(plate, "joint", "plate_joint", scene_path);
+    TiXmlElement* inertial = plate->FirstChildElement("inertial");
+    TiXmlElement* geom = need(plate, "geom", "plate", scene_path);
+    if (!inertial || !inertial->Attribute("mass")) throw InputError(scene_path + ": body 'plate' needs an <inertial mass=...>");
+    w.has_plate = true;
+    w.plate_mass_kg = numbers(inertial->Attribute("mass")).at(0);
+    w.plate_damping_Ns_per_m = numbers(joint->Attribute("damping")).empty() ? 0.0 : numbers(joint->Attribute("damping"))[0];
+    w.plate_stiffness_N_per_m = numbers(joint->Attribute("stiffness")).empty() ? 0.0 : numbers(joint->Attribute("stiffness"))[0];
+    w.plate_top_m = vec3_attr(plate, "pos").z() + vec3_attr(geom, "pos").z() + vec3_attr(geom, "size").z();
+  }
   return w;
 }
 
@@ -221,6 +238,11 @@ WorldDraw draw_world(const Randomization& r, const WorldDraw& nominal, std::uint
     o.pos_m.z() = kTableTop_m + o.size_scale * half_h;
   }
   w.table_contrast = uniform(rng, r.table_texture_contrast);
+  if (w.has_plate) {  // drawn last: the streams of the other values are those of a scene without a plate
+    w.plate_mass_kg = uniform(rng, r.plate_mass_kg);
+    w.plate_damping_Ns_per_m = uniform(rng, r.plate_damping_Ns_per_m);
+    w.plate_stiffness_N_per_m = uniform(rng, r.plate_stiffness_N_per_m);
+  }
   return w;
 }
 
@@ -242,6 +264,7 @@ std::string infeasibility(const Randomization& r, const WorldDraw& w) {
   }
   for (const auto& [name, p] : w.targets_m)
     if (std::hypot(p.x(), p.y()) > r.max_reach_m) return name + " out of reach";
+  if (w.has_plate && w.start_m.z() < w.plate_top_m + kPlateStartClearance_m) return "the start S on the plate";
   return "";
 }
 
@@ -302,6 +325,16 @@ std::string world_mjcf(const std::string& scene_path, const WorldDraw& w) {
     camera->SetAttribute("xyaxes", fmt3(Rj.col(0)) + " " + fmt3(Rj.col(1)));
   }
   need(root, "site", "S", scene_path)->SetAttribute("pos", fmt3(w.start_m));
+  if (w.has_plate) {
+    // The drawn plate as the model holds it (the run sets the same values: teleop's ContactCell,
+    // which also puts the spring's reference at m g / k, so the loaded plate rests at q = 0).
+    TiXmlElement* plate = need(root, "body", "plate", scene_path);
+    plate->FirstChildElement("inertial")->SetAttribute("mass", fmt(w.plate_mass_kg));
+    TiXmlElement* joint = need(plate, "joint", "plate_joint", scene_path);
+    joint->SetAttribute("damping", fmt(w.plate_damping_Ns_per_m));
+    joint->SetAttribute("stiffness", fmt(w.plate_stiffness_N_per_m));
+    joint->SetAttribute("springref", fmt(w.plate_mass_kg * 9.81 / w.plate_stiffness_N_per_m));
+  }
   TiXmlPrinter printer;
   printer.SetIndent("  ");
   doc.Accept(&printer);
@@ -362,6 +395,13 @@ Json draw_json(const WorldDraw& w) {
   j["camera_pan_rad"] = w.camera_pan_rad;
   j["start_m"] = arr(w.start_m);
   j["kinect_noise_scale"] = w.kinect_noise_scale;
+  if (w.has_plate) {
+    Json p = Json::object();
+    p["mass_kg"] = w.plate_mass_kg;
+    p["damping_Ns_per_m"] = w.plate_damping_Ns_per_m;
+    p["stiffness_N_per_m"] = w.plate_stiffness_N_per_m;
+    j["plate"] = p;
+  }
   j["redraws"] = w.redraws;
   return j;
 }

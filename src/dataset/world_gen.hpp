@@ -41,6 +41,11 @@ struct WorldDraw {
   double camera_tilt_rad = 0, camera_pan_rad = 0;  // about the camera's own x and y axes
   Vec3 start_m = Vec3::Zero();  // site S
   double kinect_noise_scale = 1.0;
+  // Press scenes (a body `plate` on the slide joint `plate_joint`): the plate's m, b, k (paper 001
+  // eq. 14) and its top face's height (base frame).
+  bool has_plate = false;
+  double plate_mass_kg = 0, plate_damping_Ns_per_m = 0, plate_stiffness_N_per_m = 0;
+  double plate_top_m = 0;
   int redraws = 0;              // infeasible draws before this one
 };
 
@@ -49,7 +54,8 @@ struct GeneratedWorld {
   std::string mjcf;  // self-contained MJCF text (textures from textures/ beside the file)
 };
 
-// The nominal world of the scene (no randomisation): the values the scene file holds.
+// The nominal world of the scene (no randomisation): the values the scene file holds. The
+// obstacles (red, green, blue) are all there or none (the press task's contact cell has none).
 WorldDraw nominal_world(const std::string& scene_path);
 // One draw of attempt `attempt` (each attempt its own stream of world_seed).
 WorldDraw draw_world(const Randomization& r, const WorldDraw& nominal, std::uint64_t world_seed, int attempt);

@@ -28,6 +28,7 @@ class PressSlave {
   ContactFeedback step(sim::World& world);
   double f_true_N() const { return f_true_N_; }  // exact tool-plate force (MuJoCo) of the last step, pressing positive
   double onset_s() const { return onset_s_; }
+  double lambda() const { return affrls_.state().lambda; }  // affRLS's current forgetting factor
   const contact::ContactCell& cell() const { return *cell_; }
 
  private:

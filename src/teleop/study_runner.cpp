@@ -1,21 +1,16 @@
 #include "teleop/study_runner.hpp"
 
-#include <sys/mman.h>
-#include <sys/prctl.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <atomic>
-#include <cerrno>
 #include <chrono>
-#include <csignal>
 #include <cstdio>
-#include <new>
 #include <set>
 #include <sstream>
 
 #include "core/error.hpp"
 #include "core/json.hpp"
+#include "core/worker_pool.hpp"
 #include "sim/model_cache.hpp"
 #include "teleop/loop.hpp"
 #include "teleop/scenario.hpp"
@@ -82,68 +77,28 @@ void check_overrides(const StudySpec& study, const std::vector<const Trial*>& pe
   }
 }
 
-// A worker process's loop: takes the next trial from the shared counter until none is left.
-[[noreturn]] void worker_main(const StudySpec& study, const std::vector<const Trial*>& pending, const std::filesystem::path& dir,
-                              bool progress, int worker, std::atomic<std::size_t>* next, std::atomic<std::size_t>* done) {
-  const std::size_t n = pending.size();
-  int code = 0;
-  sim::set_model_cache(true);  // the scene compiled, its data and its cloud made once per worker
-  try {
-    for (std::size_t i = next->fetch_add(1); i < n; i = next->fetch_add(1)) {
-      const double wall_s = run_and_store(study, *pending[i], dir);
-      const std::size_t k = done->fetch_add(1) + 1;
-      if (progress) print_progress(k, n, *pending[i], wall_s);
-    }
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "pcavr study: worker %d: %s\n", worker, e.what());
-    code = 3;
-  }
-  std::fflush(nullptr);
-  ::_exit(code);
-}
-
-// True when every worker exited with 0.
-bool wait_for_workers(const std::vector<pid_t>& pids) {
-  bool ok = true;
-  for (pid_t p : pids) {
-    int status = 0;
-    while (::waitpid(p, &status, 0) < 0 && errno == EINTR) {
-    }
-    if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) ok = false;
-  }
-  return ok;
-}
-
-// Worker processes (MuJoCo's XML loader keeps global state, so trials run in processes, not
-// threads). They take the next trial from a counter in shared memory; a worker dies with its
-// parent, so a killed study leaves only whole trial files behind.
+// Worker processes (core/worker_pool.hpp), each with the model cache on: the scene compiled, its
+// data and its cloud made once per worker. A killed study leaves only whole trial files behind.
 void run_in_workers(const StudySpec& study, const std::vector<const Trial*>& pending, const std::filesystem::path& dir,
                     bool progress, int workers) {
-  static_assert(std::atomic<std::size_t>::is_always_lock_free);
-  constexpr std::size_t kShared = 2 * sizeof(std::atomic<std::size_t>);
-  void* mem = ::mmap(nullptr, kShared, PROT_READ | PROT_WRITE, MAP_SHARED | MAP_ANONYMOUS, -1, 0);
-  if (mem == MAP_FAILED) throw RuntimeError("study: cannot map shared memory for the workers");
-  auto* next = new (mem) std::atomic<std::size_t>(0);
-  auto* done = new (static_cast<std::atomic<std::size_t>*>(mem) + 1) std::atomic<std::size_t>(0);
-  const pid_t parent = ::getpid();
-  std::fflush(nullptr);
-  std::vector<pid_t> pids;
-  for (int w = 0; w < workers; ++w) {
-    const pid_t pid = ::fork();
-    if (pid < 0) {
-      for (pid_t p : pids) ::kill(p, SIGKILL);
-      throw RuntimeError("study: cannot start a worker process");
-    }
-    if (pid == 0) {
-      ::prctl(PR_SET_PDEATHSIG, SIGKILL);
-      if (::getppid() != parent) ::_exit(3);
-      worker_main(study, pending, dir, progress, w + 1, next, done);
-    }
-    pids.push_back(pid);
-  }
-  const bool ok = wait_for_workers(pids);
-  ::munmap(mem, kShared);
-  if (!ok) throw RuntimeError("study: a worker process failed (see its message above); finished trials are kept");
+  const std::size_t n = pending.size();
+  const SharedBlock<std::atomic<std::size_t>> done;
+  WorkerPoolOptions po;
+  po.workers = workers;
+  po.init = [] { sim::set_model_cache(true); };
+  po.on_error = [](const std::exception& e) {
+    std::fprintf(stderr, "pcavr study: worker (pid %d): %s\n", static_cast<int>(::getpid()), e.what());
+    return 3;
+  };
+  const WorkerPoolResult r = run_worker_pool(
+      n,
+      [&](std::size_t i) {
+        const double wall_s = run_and_store(study, *pending[i], dir);
+        const std::size_t k = done->fetch_add(1) + 1;
+        if (progress) print_progress(k, n, *pending[i], wall_s);
+      },
+      po);
+  if (r.worst_exit != 0) throw RuntimeError("study: a worker process failed (see its message above); finished trials are kept");
 }
 
 }  // namespace

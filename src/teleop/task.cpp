@@ -82,11 +82,15 @@ class PressTask : public Task {
 
   bool target_forbidden() const override { return false; }  // the tool presses it
 
-  ContactFeedback sense(sim::World& world) override { return slave_.step(world); }
+  ContactFeedback sense(sim::World& world) override {
+    sensed_ = slave_.step(world);
+    return sensed_;
+  }
 
   bool render_contact(const ContactFeedback& fb, const Vec3& hip_base_m, const Vec3& f_reflected_base_N,
                       haptics::TickOutput& out) override {
     const PressRender pr = master_.step(fb, hip_base_m, f_reflected_base_N);
+    rendered_ = pr;
     if (!pr.rendering) return false;
     out.f_device_N = pr.f_device_base_N;  // rendered contact replaces the virtual fixtures
     out.f_regional_N = out.f_attractive_N = out.f_repulsive_N = Vec3::Zero();
@@ -106,12 +110,27 @@ class PressTask : public Task {
     m.k_true_N_per_m = slave_.cell().plate().stiffness_N_per_m;
   }
 
+  std::optional<ContactSignals> contact_signals() const override {
+    ContactSignals c;
+    c.theta_hat = sensed_.theta_hat;
+    c.lambda = slave_.lambda();
+    c.touching = sensed_.touching;
+    c.in_contact = sensed_.in_contact;
+    c.rendering = rendered_.rendering;
+    c.f_true_N = slave_.f_true_N();
+    c.f_measured_N = sensed_.f_env_base_N.z();
+    c.f_rendered_N = rendered_.f_rendered_N;
+    return c;
+  }
+
  protected:
   double slave_distance_m(const Vec3&, bool rendering) const override { return rendering ? 0.0 : 1e9; }
 
  private:
   PressSlave slave_;
   PressMaster master_;
+  ContactFeedback sensed_;  // the slave's latest measurement (this tick's)
+  PressRender rendered_;    // the master's latest rendering (this tick's)
   double error_sq_N2_ = 0;
   long rendered_ticks_ = 0;
   double k_hat_N_per_m_ = 0;

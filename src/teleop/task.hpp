@@ -4,6 +4,7 @@
 // task owns its goal, its success rule and dwell, whether it renders a contact in place of the
 // constraints' force, and the metrics only it has; the loop asks it and never tests its kind.
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -15,6 +16,20 @@
 namespace pcavr::teleop {
 
 struct RunMetrics;
+
+// A contact task's signals of the latest tick, for readers outside the loop (datasets): what the
+// slave's estimator holds and what the master rendered. Contact units: N along the press axis,
+// pressing positive.
+struct ContactSignals {
+  Vec3 theta_hat = Vec3::Zero();  // affRLS's [m b k] (kg, N s/m, N/m), paper 001 eq. 14
+  double lambda = 0;              // affRLS's forgetting factor (paper 001 eq. 18's algorithm)
+  bool touching = false;          // the slave's onset detector holds contact
+  bool in_contact = false;        // ... and the conditioned force is above release (the estimator updates)
+  bool rendering = false;         // the master rendered the contact in place of the constraints' force
+  double f_true_N = 0;            // exact tool-plate force (MuJoCo)
+  double f_measured_N = 0;        // conditioned wrist F/T force the estimator was given (0 out of contact)
+  double f_rendered_N = 0;        // force rendered to the operator before the device scale
+};
 
 // "Within tolerance for the dwell time": the entry time once the dwell is complete.
 struct DwellDetector {
@@ -58,6 +73,9 @@ class Task {
   virtual bool finished(bool operator_done) const { return reached_s() >= 0 && operator_done; }
   // Writes the metrics only this task has.
   virtual void finish(RunMetrics&) const {}
+  // The latest tick's contact signals of a task that identifies and renders a contact (press);
+  // none for the others.
+  virtual std::optional<ContactSignals> contact_signals() const { return std::nullopt; }
 
  protected:
   Task(const Vec3& goal_m, const TaskSettings& s)
