@@ -40,39 +40,41 @@ std::map<std::string, std::string> tree(const fs::path& dir) {
   return t;
 }
 
-const std::string kSpec = "config/dataset/example.yaml --episodes 6 --set tasks.reach.duration_s=1.5 --set tasks.free.duration_s=1.5";
+const std::string kSpec = "config/dataset/example.yaml --episodes 10 --set tasks.reach.duration_s=1.5 --set tasks.free.duration_s=1.5";
 
 TEST(DatasetCli, ThreeShardsMergedEqualASingleRunByteForByte) {
   const std::string one = out_dir("single");
   CliResult r = run_pcavr("dataset " + kSpec + " --out " + one + " --jobs 2 --quiet");
   ASSERT_EQ(r.exit_code, 0) << r.out;
-  EXPECT_NE(r.out.find("6 of 6 complete"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("10 of 10 complete"), std::string::npos) << r.out;
   std::string merge_args;
   for (int k = 1; k <= 3; ++k) {
     const std::string d = out_dir("shard" + std::to_string(k));
     r = run_pcavr("dataset " + kSpec + " --out " + d + " --jobs 1 --quiet --shard " + std::to_string(k) + "/3");
     ASSERT_EQ(r.exit_code, 0) << r.out;
-    EXPECT_NE(r.out.find("2 of 6 episodes selected"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find((k == 1 ? "4" : "3") + std::string(" of 10 episodes selected")), std::string::npos) << r.out;
     merge_args += " " + d;
   }
   const std::string merged = out_dir("merged");
   r = run_pcavr("dataset merge" + merge_args + " --out " + merged);
   ASSERT_EQ(r.exit_code, 0) << r.out;
   const auto a = tree(one), b = tree(merged);
-  ASSERT_EQ(a.size(), 9u);  // dataset.yaml, dataset.hdf5, summary.json, 6 episodes
+  ASSERT_EQ(a.size(), 13u);  // dataset.yaml, dataset.hdf5, summary.json, 10 episodes
   EXPECT_TRUE(a == b);
   for (const auto& [name, content] : a) EXPECT_TRUE(b.count(name) && b.at(name) == content) << name;
 
   r = run_pcavr("dataset info " + one + "/dataset.hdf5");
   ASSERT_EQ(r.exit_code, 0) << r.out;
-  EXPECT_NE(r.out.find("6 episode(s)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("10 episode(s)"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("obs/wrist_force_N"), std::string::npos) << r.out;
-  for (int i = 0; i < 6; ++i) {
+  // Every episode replays in MuJoCo from its states: tool pose within 1e-9 m, contact and wrist
+  // force within 1e-6 N (the command's default tolerances, stated on its PASS line).
+  for (int i = 0; i < 10; ++i) {
     r = run_pcavr("dataset replay " + one + "/dataset.hdf5 --demo " + std::to_string(i));
     EXPECT_EQ(r.exit_code, 0) << r.out;
-    EXPECT_NE(r.out.find("PASS"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("PASS (tolerances 1e-09 m, 1e-06 N)"), std::string::npos) << r.out;
   }
-  r = run_pcavr("dataset replay " + one + "/dataset.hdf5 --demo 9");
+  r = run_pcavr("dataset replay " + one + "/dataset.hdf5 --demo 12");
   EXPECT_EQ(r.exit_code, 2) << r.out;
   const std::string py = "/usr/bin/python3 " + std::string(PCAVR_SOURCE_DIR) + "/scripts/dataset_reader.py " + one +
                          "/dataset.hdf5 --demo 2 --check 2>&1";
