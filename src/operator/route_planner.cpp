@@ -1,6 +1,8 @@
 #include "operator/route_planner.hpp"
 
 #include <algorithm>
+#include <bit>
+#include <cstdint>
 #include <cmath>
 #include <limits>
 #include <queue>
@@ -33,20 +35,38 @@ std::vector<Vec3> astar(const PerceivedSpace& s, const Vec3& start, const Vec3& 
     const double side = 1.0 + plan.side_weight * 0.5 * (1.0 - std::tanh(plan.side * off / 0.03));
     return side * (1.0 + plan.clearance_cost_m / std::max(clearance, 1e-3));
   };
-  using Node = std::pair<float, std::int32_t>;  // f, voxel
-  std::priority_queue<Node, std::vector<Node>, std::greater<>> open;
+  // The factor depends on the voxel entered only: computed once per voxel (NaN: not yet), not
+  // once per neighbour that enters it (up to 26 times; its tanh was a quarter of a dataset run).
+  std::vector<double> factor(total, std::numeric_limits<double>::quiet_NaN());
+  // The open list ordered by (f, voxel): f >= 0, so its float bits order as the floats do, and
+  // one 64-bit key (f's bits high, the voxel low) orders exactly as the pair would (same pops).
+  const auto key = [](float f, std::int32_t id) {
+    return (static_cast<std::uint64_t>(std::bit_cast<std::uint32_t>(f)) << 32) | static_cast<std::uint32_t>(id);
+  };
+  std::priority_queue<std::uint64_t, std::vector<std::uint64_t>, std::greater<>> open;
   const auto is = static_cast<std::int32_t>(s.index(vs.x(), vs.y(), vs.z()));
   const auto ig = static_cast<std::int32_t>(s.index(vg.x(), vg.y(), vg.z()));
   const Vec3 cg = s.centre_m(vg.x(), vg.y(), vg.z());
   g[static_cast<std::size_t>(is)] = 0;
-  open.push({static_cast<float>((s.centre_m(vs.x(), vs.y(), vs.z()) - cg).norm()), is});
+  open.push(key(static_cast<float>((s.centre_m(vs.x(), vs.y(), vs.z()) - cg).norm()), is));
   const auto nx = static_cast<std::int32_t>(n.x()), nxy = static_cast<std::int32_t>(n.x() * n.y());
+  // Voxel centres per axis, the same values as centre_m() (lo + voxel * (i + 0.5), per component).
+  std::vector<double> axis[3];
+  for (int a = 0; a < 3; ++a) {
+    axis[a].resize(static_cast<std::size_t>(n[a]));
+    for (int i = 0; i < n[a]; ++i) axis[a][static_cast<std::size_t>(i)] = s.lo_m()[a] + s.voxel_m() * (i + 0.5);
+  }
+  const auto centre = [&](int i, int j, int k) {
+    return Vec3(axis[0][static_cast<std::size_t>(i)], axis[1][static_cast<std::size_t>(j)], axis[2][static_cast<std::size_t>(k)]);
+  };
   while (!open.empty()) {
-    const auto [f, id] = open.top();
+    const std::uint64_t top = open.top();
     open.pop();
+    const float f = std::bit_cast<float>(static_cast<std::uint32_t>(top >> 32));
+    const auto id = static_cast<std::int32_t>(static_cast<std::uint32_t>(top));
     if (id == ig) break;
     const int i = id % nx, j = (id / nx) % n.y(), k = id / nxy;
-    const Vec3 c = s.centre_m(i, j, k);
+    const Vec3 c = centre(i, j, k);
     if (f - static_cast<float>((c - cg).norm()) > g[static_cast<std::size_t>(id)] + 1e-6f) continue;  // stale entry
     for (int dk = -1; dk <= 1; ++dk)
       for (int dj = -1; dj <= 1; ++dj)
@@ -57,12 +77,14 @@ std::vector<Vec3> astar(const PerceivedSpace& s, const Vec3& start, const Vec3& 
           const auto nb = static_cast<std::int32_t>(s.index(a, b, e));
           const double clr = s.voxel_clearance_m(a, b, e);
           if (clr < c_req && nb != ig) continue;
-          const Vec3 cn = s.centre_m(a, b, e);
-          const float gn = g[static_cast<std::size_t>(id)] + static_cast<float>((cn - c).norm() * cost_factor(cn, clr));
+          const Vec3 cn = centre(a, b, e);
+          double& fac = factor[static_cast<std::size_t>(nb)];
+          if (std::isnan(fac)) fac = cost_factor(cn, clr);
+          const float gn = g[static_cast<std::size_t>(id)] + static_cast<float>((cn - c).norm() * fac);
           if (gn < g[static_cast<std::size_t>(nb)]) {
             g[static_cast<std::size_t>(nb)] = gn;
             parent[static_cast<std::size_t>(nb)] = id;
-            open.push({gn + static_cast<float>((cn - cg).norm()), nb});
+            open.push(key(gn + static_cast<float>((cn - cg).norm()), nb));
           }
         }
   }
