@@ -37,6 +37,20 @@ OBS = {
     "arm_in_contact": ("int8", None, "1"),
     "collision": ("int8", None, "1"),
 }
+# Press tasks (paper 001) add the affRLS estimates and the contact forces, 1-D at the control rate.
+PRESS_OBS = {
+    "press_mass_hat_kg": ("float64", None, "kg"),
+    "press_damping_hat_Ns_per_m": ("float64", None, "N s/m"),
+    "press_stiffness_hat_N_per_m": ("float64", None, "N/m"),
+    "press_forgetting_factor": ("float64", None, "1"),
+    "press_force_true_N": ("float64", None, "N"),
+    "press_force_measured_N": ("float64", None, "N"),
+    "press_force_rendered_N": ("float64", None, "N"),
+    "press_touching": ("int8", None, "1"),
+    "press_estimating": ("int8", None, "1"),
+    "press_rendering": ("int8", None, "1"),
+}
+PRESS_ATTRS = ["plate_mass_kg", "plate_damping_Ns_per_m", "plate_stiffness_N_per_m"]
 DEMO_ATTRS = ["num_samples", "model_file", "task", "target", "environment", "operator_profile", "seed", "world_seed",
               "world_redraws", "world_draw", "success", "metrics", "physics_dt_s", "decimation", "control_rate_hz"]
 
@@ -68,7 +82,14 @@ def check_layout(f, name):
             problems.append(f"{key} {g[key].shape} {g[key].dtype}, expected {shape} {dt}")
     if T and g["dones"][-1] != 1:
         problems.append("dones[-1] != 1")
-    for key, (dt, cols, unit) in OBS.items():
+    press = text(g.attrs["task"]) == "press"
+    for a in PRESS_ATTRS if press else []:
+        if a not in g.attrs:
+            problems.append(f"{name}@{a} missing (press task)")
+    for key, (dt, cols, unit) in (OBS | PRESS_OBS if press else OBS).items():
+        if key not in g["obs"]:
+            problems.append(f"obs/{key} missing")
+            continue
         d = g["obs"][key]
         shape = (T,) if cols is None else (T, cols)
         if d.shape != shape or d.dtype != np.dtype(dt):

@@ -83,6 +83,24 @@ TEST(DatasetCli, ThreeShardsMergedEqualASingleRunByteForByte) {
   for (int k = 1; k <= 3; ++k) fs::remove_all(out_dir("shard" + std::to_string(k)));
 }
 
+TEST(DatasetCli, PressEpisodesPassTheReaderAndReplay) {
+  const std::string d = out_dir("press");
+  CliResult r = run_pcavr("dataset config/dataset/press.yaml --episodes 2 --set tasks.press.duration_s=2 --out " + d + " --jobs 2 --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_NE(r.out.find("2 of 2 complete"), std::string::npos) << r.out;
+  r = run_pcavr("dataset info " + d + "/dataset.hdf5");
+  EXPECT_NE(r.out.find("obs/press_stiffness_hat_N_per_m"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("press  plate"), std::string::npos) << r.out;
+  for (int i = 0; i < 2; ++i) {
+    r = run_pcavr("dataset replay " + d + "/dataset.hdf5 --demo " + std::to_string(i));
+    EXPECT_EQ(r.exit_code, 0) << r.out;
+  }
+  const std::string py = "/usr/bin/python3 " + std::string(PCAVR_SOURCE_DIR) + "/scripts/dataset_reader.py " + d +
+                         "/dataset.hdf5 --demo 1 --check 2>&1";
+  EXPECT_EQ(std::system(py.c_str()), 0) << py;
+  fs::remove_all(d);
+}
+
 TEST(DatasetCli, AKilledRunResumesWithEveryEpisodeExactlyOnce) {
   const std::string full = out_dir("full"), killed = out_dir("killed");
   const std::string kSpec = "config/dataset/example.yaml --episodes 10 --set tasks.reach.duration_s=1.5 --set tasks.free.duration_s=1.5";
