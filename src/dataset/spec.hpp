@@ -97,6 +97,7 @@ struct Randomization {
   Interval obstacle_yaw_rad{-0.5, 0.5};
   Interval obstacle_size_scale{0.8, 1.2};
   double shape_change_probability = 0.3;        // an obstacle becomes a cylinder (box) of its box's (cylinder's) size
+  double sphere_probability = 0.0;              // then an obstacle becomes the sphere of its footprint (0: never, no draw)
   Interval table_texture_contrast{0.0, 0.1};    // value difference of the table's checker squares (0: plain)
   Interval hue_jitter_deg{-8, 8};               // around the class hue (0, 120, 240 deg)
   Interval saturation{0.75, 1.0};
@@ -126,6 +127,7 @@ struct Randomization {
     v("obstacle_yaw_rad", obstacle_yaw_rad, "obstacle yaw (rad)");
     v("obstacle_size_scale", obstacle_size_scale, "obstacle size factor");
     v("shape_change_probability", shape_change_probability, "probability that an obstacle swaps box and cylinder", Range{0.0, 1.0});
+    v("sphere_probability", sphere_probability, "probability that an obstacle becomes a sphere (after the swap)", Range{0.0, 1.0});
     v("table_texture_contrast", table_texture_contrast, "value difference of the table's checker squares");
     v("hue_jitter_deg", hue_jitter_deg, "obstacle hue offset from its class (deg)");
     v("saturation", saturation, "obstacle colour saturation");

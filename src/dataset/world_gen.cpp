@@ -117,7 +117,7 @@ double uniform(Rng& rng, const Interval& r) { return std::uniform_real_distribut
 // Horizontal distance from p to the obstacle's footprint (its yawed rectangle or its circle).
 double footprint_distance(const ObstacleDraw& o, const Vec3& p) {
   const double dx = p.x() - o.pos_m.x(), dy = p.y() - o.pos_m.y();
-  if (o.type == "cylinder") return std::max(0.0, std::hypot(dx, dy) - o.size_scale * o.size_m.x());
+  if (o.type == "cylinder" || o.type == "sphere") return std::max(0.0, std::hypot(dx, dy) - o.size_scale * o.size_m.x());
   const double c = std::cos(o.yaw_rad), s = std::sin(o.yaw_rad);
   const double lx = c * dx + s * dy, ly = -s * dx + c * dy;  // in the box's frame
   const double ex = std::max(0.0, std::abs(lx) - o.size_scale * o.size_m.x());
@@ -128,7 +128,7 @@ double footprint_distance(const ObstacleDraw& o, const Vec3& p) {
 }  // namespace
 
 double ObstacleDraw::footprint_m() const {
-  if (type == "cylinder") return size_scale * size_m.x();
+  if (type == "cylinder" || type == "sphere") return size_scale * size_m.x();
   return size_scale * std::hypot(size_m.x(), size_m.y());
 }
 
@@ -238,6 +238,15 @@ WorldDraw draw_world(const Randomization& r, const WorldDraw& nominal, std::uint
     o.pos_m.z() = kTableTop_m + o.size_scale * half_h;
   }
   w.table_contrast = uniform(rng, r.table_texture_contrast);
+  // Spheres (drawn only when enabled, so that the other draws are those of a spec without them):
+  // the sphere of the footprint's larger half side, resting on the table, same colour class.
+  if (r.sphere_probability > 0)
+    for (auto& o : w.obstacles) {
+      if (std::uniform_real_distribution<double>(0.0, 1.0)(rng) >= r.sphere_probability) continue;
+      o.size_m = Vec3(o.type == "box" ? std::max(o.size_m.x(), o.size_m.y()) : o.size_m.x(), 0, 0);
+      o.type = "sphere";
+      o.pos_m.z() = kTableTop_m + o.half_height_m();
+    }
   if (w.has_plate) {  // drawn last: the streams of the other values are those of a scene without a plate
     w.plate_mass_kg = uniform(rng, r.plate_mass_kg);
     w.plate_damping_Ns_per_m = uniform(rng, r.plate_damping_Ns_per_m);
@@ -285,6 +294,7 @@ std::string world_mjcf(const std::string& scene_path, const WorldDraw& w) {
     TiXmlElement* geom = body->FirstChildElement("geom");
     geom->SetAttribute("type", o.type);
     geom->SetAttribute("size", o.type == "cylinder" ? fmt(o.size_scale * o.size_m.x()) + " " + fmt(o.size_scale * o.size_m.y())
+                               : o.type == "sphere" ? fmt(o.size_scale * o.size_m.x())
                                                     : fmt3(o.size_scale * o.size_m));
     const Vec3 rgb = hsv_to_rgb(o.hsv);
     need(root, "material", kClasses[k].material, scene_path)->SetAttribute("rgba", fmt3(rgb) + " 1");

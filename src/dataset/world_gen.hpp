@@ -23,11 +23,12 @@ struct ObstacleDraw {
   double yaw_rad = 0;
   double size_scale = 1;
   Vec3 hsv{0, 1, 1};          // hue (deg), saturation, value
-  std::string type = "box";   // geom type of the scene (box | cylinder)
-  Vec3 size_m = Vec3::Zero(); // the scene's geom size (half sizes; cylinder: radius, half height)
+  std::string type = "box";   // geom type (box | cylinder | sphere)
+  Vec3 size_m = Vec3::Zero(); // geom size before the scale (half sizes; cylinder: radius, half height; sphere: radius)
   // Radius of the footprint on the table and the top's height (base frame), as drawn.
   double footprint_m() const;
-  double top_m() const { return pos_m.z() + size_scale * (type == "cylinder" ? size_m.y() : size_m.z()); }
+  double half_height_m() const { return size_scale * (type == "cylinder" ? size_m.y() : type == "sphere" ? size_m.x() : size_m.z()); }
+  double top_m() const { return pos_m.z() + half_height_m(); }
 };
 
 struct WorldDraw {

@@ -2,6 +2,8 @@
 // range; infeasible draws are recognised; a generated world loads in MuJoCo and the camera's hue
 // segmentation still finds every obstacle and the target in it.
 #include <gtest/gtest.h>
+
+#include <map>
 #include <unistd.h>
 
 #include <cmath>
@@ -117,17 +119,15 @@ TEST(WorldGen, DisabledRandomisationGivesTheSceneAsItIs) {
 }
 
 // The generated world in MuJoCo: removed obstacles are gone, moved ones are where they were drawn,
-// and the Kinect pipeline's hue segmentation finds every kept obstacle and every target.
-TEST(WorldGen, SegmentationFindsEveryObstacleAndTheTargetsInRandomisedWorlds) {
-  const DatasetSpec spec = load_dataset_spec("config/dataset/example.yaml");
+// and the Kinect pipeline's hue segmentation finds every kept obstacle and every target. Returns
+// how many kept obstacles had each shape.
+std::map<std::string, int> check_segmentation(const DatasetSpec& spec, std::initializer_list<std::uint64_t> seeds) {
   sensor::PipelineSettings ps = sensor::load_pipeline_settings(resolve_data_path("config/sensor/kinect_v1.yaml").string());
   ps.ground_truth = true;
-  const WorldDraw nominal = nominal_world(kScene);
-  int swapped = 0;
-  for (std::uint64_t seed : {3u, 8u, 21u, 34u, 55u}) {
+  std::map<std::string, int> shapes;
+  for (std::uint64_t seed : seeds) {
     const GeneratedWorld g = generate_world(spec, kScene, seed, work("s"));
-    for (std::size_t k = 0; k < g.draw.obstacles.size(); ++k)
-      swapped += g.draw.obstacles[k].kept && g.draw.obstacles[k].type != nominal.obstacles[k].type ? 1 : 0;
+    for (const auto& o : g.draw.obstacles) shapes[o.type] += o.kept ? 1 : 0;
     const ModelDir dir(work("seg"), g.mjcf, scene_textures_dir());
     sim::World world = sim::World::load(dir.xml().string());
     world.reset("home");
@@ -138,9 +138,11 @@ TEST(WorldGen, SegmentationFindsEveryObstacleAndTheTargetsInRandomisedWorlds) {
         EXPECT_LT(id, 0) << o.body;
         continue;
       }
-      ASSERT_GE(id, 0) << o.body;
+      EXPECT_GE(id, 0) << o.body;
+      if (id < 0) continue;
       EXPECT_NEAR(world.data()->xpos[3 * id], o.pos_m.x(), 1e-6);
       EXPECT_NEAR(world.data()->xpos[3 * id + 1], o.pos_m.y(), 1e-6);
+      EXPECT_NEAR(world.data()->xpos[3 * id + 2] - o.half_height_m(), -0.10, 1e-9) << o.body << " does not rest on the table";
     }
     sensor::FramePipeline pipeline(world, ps);
     Rng rng = make_rng(seed, 3);
@@ -159,7 +161,28 @@ TEST(WorldGen, SegmentationFindsEveryObstacleAndTheTargetsInRandomisedWorlds) {
     EXPECT_EQ(found_obstacles, kept) << "seed " << seed;
     EXPECT_EQ(found_targets, 3) << "seed " << seed;
   }
+  return shapes;
+}
+
+TEST(WorldGen, SegmentationFindsEveryObstacleAndTheTargetsInRandomisedWorlds) {
+  const DatasetSpec spec = load_dataset_spec("config/dataset/example.yaml");
+  const WorldDraw nominal = nominal_world(kScene);
+  int swapped = 0;
+  for (std::uint64_t seed : {3u, 8u, 21u, 34u, 55u}) {
+    const GeneratedWorld g = generate_world(spec, kScene, seed, work("s"));
+    for (std::size_t k = 0; k < g.draw.obstacles.size(); ++k)
+      swapped += g.draw.obstacles[k].kept && g.draw.obstacles[k].type != nominal.obstacles[k].type ? 1 : 0;
+  }
   EXPECT_GT(swapped, 0);  // the worlds checked include obstacles of the other shape
+  const auto shapes = check_segmentation(spec, {3u, 8u, 21u, 34u, 55u});
+  EXPECT_EQ(shapes.count("sphere"), 0u);  // spheres only when asked for
+}
+
+TEST(WorldGen, SegmentationFindsSphereObstaclesToo) {
+  const DatasetSpec spec = load_dataset_spec("config/dataset/example.yaml", {"randomize.sphere_probability=0.5"});
+  const auto shapes = check_segmentation(spec, {3u, 8u, 21u, 34u, 55u});
+  ASSERT_TRUE(shapes.count("sphere"));
+  EXPECT_GT(shapes.at("sphere"), 0);
 }
 
 }  // namespace
