@@ -25,6 +25,9 @@ constexpr double kTableTop_m = -0.10;
 // The work table's top in the base frame (scenes/workcell.xml: centre -0.1, -0.2; half 0.55).
 constexpr double kTableCx = -0.1, kTableCy = -0.2, kTableHalf = 0.55;
 constexpr double kTargetRadius_m = 0.03;
+// A press world's start S at least this far above the plate's top: the probe's tip (10 mm around
+// the tool centre) starts 10 mm or more above it.
+constexpr double kPlateStartClearance_m = 0.02;
 
 struct ObstacleClass {
   const char* body;
@@ -114,7 +117,7 @@ double uniform(Rng& rng, const Interval& r) { return std::uniform_real_distribut
 // Horizontal distance from p to the obstacle's footprint (its yawed rectangle or its circle).
 double footprint_distance(const ObstacleDraw& o, const Vec3& p) {
   const double dx = p.x() - o.pos_m.x(), dy = p.y() - o.pos_m.y();
-  if (o.type == "cylinder") return std::max(0.0, std::hypot(dx, dy) - o.size_scale * o.size_m.x());
+  if (o.type == "cylinder" || o.type == "sphere") return std::max(0.0, std::hypot(dx, dy) - o.size_scale * o.size_m.x());
   const double c = std::cos(o.yaw_rad), s = std::sin(o.yaw_rad);
   const double lx = c * dx + s * dy, ly = -s * dx + c * dy;  // in the box's frame
   const double ex = std::max(0.0, std::abs(lx) - o.size_scale * o.size_m.x());
@@ -125,7 +128,7 @@ double footprint_distance(const ObstacleDraw& o, const Vec3& p) {
 }  // namespace
 
 double ObstacleDraw::footprint_m() const {
-  if (type == "cylinder") return size_scale * size_m.x();
+  if (type == "cylinder" || type == "sphere") return size_scale * size_m.x();
   return size_scale * std::hypot(size_m.x(), size_m.y());
 }
 
@@ -148,7 +151,10 @@ WorldDraw nominal_world(const std::string& scene_path) {
   TiXmlDocument doc = parse_file(scene_path);
   TiXmlElement* root = doc.RootElement();
   WorldDraw w;
+  const bool has_obstacles = find(root, "body", kClasses[0].body) || find(root, "body", kClasses[1].body) ||
+                             find(root, "body", kClasses[2].body);
   for (const auto& c : kClasses) {
+    if (!has_obstacles) break;
     ObstacleDraw o;
     o.body = c.body;
     o.class_hue_deg = c.hue_deg;
@@ -169,6 +175,17 @@ WorldDraw nominal_world(const std::string& scene_path) {
   w.light_diffuse = vec3_attr(light, "diffuse").x();
   w.camera_pos_m = vec3_attr(need(root, "camera", "kinect", scene_path), "pos");
   w.start_m = vec3_attr(need(root, "site", "S", scene_path), "pos");
+  if (TiXmlElement* plate = find(root, "body", "plate")) {
+    TiXmlElement* joint = need(plate, "joint", "plate_joint", scene_path);
+    TiXmlElement* inertial = plate->FirstChildElement("inertial");
+    TiXmlElement* geom = need(plate, "geom", "plate", scene_path);
+    if (!inertial || !inertial->Attribute("mass")) throw InputError(scene_path + ": body 'plate' needs an <inertial mass=...>");
+    w.has_plate = true;
+    w.plate_mass_kg = numbers(inertial->Attribute("mass")).at(0);
+    w.plate_damping_Ns_per_m = numbers(joint->Attribute("damping")).empty() ? 0.0 : numbers(joint->Attribute("damping"))[0];
+    w.plate_stiffness_N_per_m = numbers(joint->Attribute("stiffness")).empty() ? 0.0 : numbers(joint->Attribute("stiffness"))[0];
+    w.plate_top_m = vec3_attr(plate, "pos").z() + vec3_attr(geom, "pos").z() + vec3_attr(geom, "size").z();
+  }
   return w;
 }
 
@@ -221,6 +238,20 @@ WorldDraw draw_world(const Randomization& r, const WorldDraw& nominal, std::uint
     o.pos_m.z() = kTableTop_m + o.size_scale * half_h;
   }
   w.table_contrast = uniform(rng, r.table_texture_contrast);
+  // Spheres (drawn only when enabled, so that the other draws are those of a spec without them):
+  // the sphere of the footprint's larger half side, resting on the table, same colour class.
+  if (r.sphere_probability > 0)
+    for (auto& o : w.obstacles) {
+      if (std::uniform_real_distribution<double>(0.0, 1.0)(rng) >= r.sphere_probability) continue;
+      o.size_m = Vec3(o.type == "box" ? std::max(o.size_m.x(), o.size_m.y()) : o.size_m.x(), 0, 0);
+      o.type = "sphere";
+      o.pos_m.z() = kTableTop_m + o.half_height_m();
+    }
+  if (w.has_plate) {  // drawn last: the streams of the other values are those of a scene without a plate
+    w.plate_mass_kg = uniform(rng, r.plate_mass_kg);
+    w.plate_damping_Ns_per_m = uniform(rng, r.plate_damping_Ns_per_m);
+    w.plate_stiffness_N_per_m = uniform(rng, r.plate_stiffness_N_per_m);
+  }
   return w;
 }
 
@@ -242,6 +273,7 @@ std::string infeasibility(const Randomization& r, const WorldDraw& w) {
   }
   for (const auto& [name, p] : w.targets_m)
     if (std::hypot(p.x(), p.y()) > r.max_reach_m) return name + " out of reach";
+  if (w.has_plate && w.start_m.z() < w.plate_top_m + kPlateStartClearance_m) return "the start S on the plate";
   return "";
 }
 
@@ -262,6 +294,7 @@ std::string world_mjcf(const std::string& scene_path, const WorldDraw& w) {
     TiXmlElement* geom = body->FirstChildElement("geom");
     geom->SetAttribute("type", o.type);
     geom->SetAttribute("size", o.type == "cylinder" ? fmt(o.size_scale * o.size_m.x()) + " " + fmt(o.size_scale * o.size_m.y())
+                               : o.type == "sphere" ? fmt(o.size_scale * o.size_m.x())
                                                     : fmt3(o.size_scale * o.size_m));
     const Vec3 rgb = hsv_to_rgb(o.hsv);
     need(root, "material", kClasses[k].material, scene_path)->SetAttribute("rgba", fmt3(rgb) + " 1");
@@ -302,6 +335,16 @@ std::string world_mjcf(const std::string& scene_path, const WorldDraw& w) {
     camera->SetAttribute("xyaxes", fmt3(Rj.col(0)) + " " + fmt3(Rj.col(1)));
   }
   need(root, "site", "S", scene_path)->SetAttribute("pos", fmt3(w.start_m));
+  if (w.has_plate) {
+    // The drawn plate as the model holds it (the run sets the same values: teleop's ContactCell,
+    // which also puts the spring's reference at m g / k, so the loaded plate rests at q = 0).
+    TiXmlElement* plate = need(root, "body", "plate", scene_path);
+    plate->FirstChildElement("inertial")->SetAttribute("mass", fmt(w.plate_mass_kg));
+    TiXmlElement* joint = need(plate, "joint", "plate_joint", scene_path);
+    joint->SetAttribute("damping", fmt(w.plate_damping_Ns_per_m));
+    joint->SetAttribute("stiffness", fmt(w.plate_stiffness_N_per_m));
+    joint->SetAttribute("springref", fmt(w.plate_mass_kg * 9.81 / w.plate_stiffness_N_per_m));
+  }
   TiXmlPrinter printer;
   printer.SetIndent("  ");
   doc.Accept(&printer);
@@ -362,6 +405,13 @@ Json draw_json(const WorldDraw& w) {
   j["camera_pan_rad"] = w.camera_pan_rad;
   j["start_m"] = arr(w.start_m);
   j["kinect_noise_scale"] = w.kinect_noise_scale;
+  if (w.has_plate) {
+    Json p = Json::object();
+    p["mass_kg"] = w.plate_mass_kg;
+    p["damping_Ns_per_m"] = w.plate_damping_Ns_per_m;
+    p["stiffness_N_per_m"] = w.plate_stiffness_N_per_m;
+    j["plate"] = p;
+  }
   j["redraws"] = w.redraws;
   return j;
 }

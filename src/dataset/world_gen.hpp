@@ -23,11 +23,12 @@ struct ObstacleDraw {
   double yaw_rad = 0;
   double size_scale = 1;
   Vec3 hsv{0, 1, 1};          // hue (deg), saturation, value
-  std::string type = "box";   // geom type of the scene (box | cylinder)
-  Vec3 size_m = Vec3::Zero(); // the scene's geom size (half sizes; cylinder: radius, half height)
+  std::string type = "box";   // geom type (box | cylinder | sphere)
+  Vec3 size_m = Vec3::Zero(); // geom size before the scale (half sizes; cylinder: radius, half height; sphere: radius)
   // Radius of the footprint on the table and the top's height (base frame), as drawn.
   double footprint_m() const;
-  double top_m() const { return pos_m.z() + size_scale * (type == "cylinder" ? size_m.y() : size_m.z()); }
+  double half_height_m() const { return size_scale * (type == "cylinder" ? size_m.y() : type == "sphere" ? size_m.x() : size_m.z()); }
+  double top_m() const { return pos_m.z() + half_height_m(); }
 };
 
 struct WorldDraw {
@@ -41,6 +42,11 @@ struct WorldDraw {
   double camera_tilt_rad = 0, camera_pan_rad = 0;  // about the camera's own x and y axes
   Vec3 start_m = Vec3::Zero();  // site S
   double kinect_noise_scale = 1.0;
+  // Press scenes (a body `plate` on the slide joint `plate_joint`): the plate's m, b, k (paper 001
+  // eq. 14) and its top face's height (base frame).
+  bool has_plate = false;
+  double plate_mass_kg = 0, plate_damping_Ns_per_m = 0, plate_stiffness_N_per_m = 0;
+  double plate_top_m = 0;
   int redraws = 0;              // infeasible draws before this one
 };
 
@@ -49,7 +55,8 @@ struct GeneratedWorld {
   std::string mjcf;  // self-contained MJCF text (textures from textures/ beside the file)
 };
 
-// The nominal world of the scene (no randomisation): the values the scene file holds.
+// The nominal world of the scene (no randomisation): the values the scene file holds. The
+// obstacles (red, green, blue) are all there or none (the press task's contact cell has none).
 WorldDraw nominal_world(const std::string& scene_path);
 // One draw of attempt `attempt` (each attempt its own stream of world_seed).
 WorldDraw draw_world(const Randomization& r, const WorldDraw& nominal, std::uint64_t world_seed, int attempt);
