@@ -81,15 +81,19 @@ std::size_t fill_view_holes(DepthView& view, PointCloud& cloud, const HoleFillSe
       if (r > 0 && std::isfinite(r)) z.z_m[view.pixel(u, v)] = static_cast<float>(r / ray(u, v).norm());
     }
   std::vector<std::uint8_t> filled;
-  const HoleFillCounts counts = fill_holes(z, s, &filled);
+  std::vector<float> seen_z;
+  const HoleFillCounts counts = fill_holes(z, s, &filled, &seen_z);
   if (view.in_cloud.size() != view.range_m.size()) view.in_cloud.assign(view.range_m.size(), 0);
   for (int v = 0; v < H; ++v)
     for (int u = 0; u < W; ++u) {
       const std::size_t i = view.pixel(u, v);
       if (!filled[i]) continue;
       const Eigen::Vector3d p_cam = static_cast<double>(z.z_m[i]) * ray(u, v);
-      view.range_m[i] = static_cast<float>(p_cam.norm());
-      view.in_cloud[i] = 1;
+      // Seen free only up to the fill's nearer side across a depth edge (hole_fill.hpp); the
+      // point itself (the far side) joins the cloud either way.
+      const bool edge = seen_z[i] < z.z_m[i];
+      view.range_m[i] = static_cast<float>(static_cast<double>(seen_z[i]) * ray(u, v).norm());
+      view.in_cloud[i] = !edge;
       cloud.p_m.push_back((view.T_cloud_cam * p_cam).cast<float>());
       if (cloud.has_rgb()) cloud.rgb.push_back(0);
       if (cloud.has_labels()) cloud.label.push_back(kLabelNone);

@@ -23,8 +23,9 @@ struct Candidates {
   std::vector<float> weight;      // sum of the interpolations' weights (1 / span)
   std::vector<float> weighted_z;  // sum of weight * interpolated depth
   std::vector<float> far_z;       // the farthest depth any line proposed (0: none)
+  std::vector<float> near_z;      // the nearest side of any depth edge a line crosses here (0: none)
   std::vector<std::uint8_t> edge;  // 1: some line through the pixel crosses a depth edge
-  explicit Candidates(std::size_t n) : weight(n, 0.0f), weighted_z(n, 0.0f), far_z(n, 0.0f), edge(n, 0) {}
+  explicit Candidates(std::size_t n) : weight(n, 0.0f), weighted_z(n, 0.0f), far_z(n, 0.0f), near_z(n, 0.0f), edge(n, 0) {}
   bool any(std::size_t p) const { return edge[p] || weight[p] > 0; }
 };
 
@@ -79,6 +80,8 @@ void add_run(const Line& line, int a, int b, float edge_jump_m, Candidates& c) {
     if (edge) {
       c.edge[p] = 1;
       c.far_z[p] = std::max(c.far_z[p], std::max(za, zb));
+      const float near = std::min(za, zb);
+      c.near_z[p] = c.near_z[p] > 0 ? std::min(c.near_z[p], near) : near;
       continue;
     }
     const float t = static_cast<float>(i - a) / span;
@@ -130,12 +133,17 @@ std::vector<float> inpainted(const DepthImage& d, const cv::Mat& hole_mask, cons
 
 }  // namespace
 
-HoleFillCounts fill_holes(DepthImage& depth, const HoleFillSettings& s, std::vector<std::uint8_t>* filled) {
+HoleFillCounts fill_holes(DepthImage& depth, const HoleFillSettings& s, std::vector<std::uint8_t>* filled,
+                          std::vector<float>* seen_z) {
   const std::size_t n = static_cast<std::size_t>(std::max(depth.width, 0)) * static_cast<std::size_t>(std::max(depth.height, 0));
   if (depth.width <= 0 || depth.height <= 0 || depth.z_m.size() != n)
     throw InputError("fill_holes: depth image of " + std::to_string(depth.z_m.size()) + " values for " +
                      std::to_string(depth.width) + " x " + std::to_string(depth.height) + " pixels");
   if (filled) filled->assign(n, 0);
+  if (seen_z) {
+    seen_z->resize(n);
+    for (std::size_t p = 0; p < n; ++p) (*seen_z)[p] = has_reading(depth.z_m[p]) ? depth.z_m[p] : 0.0f;
+  }
   HoleFillCounts counts;
   cv::Mat hole_mask(depth.height, depth.width, CV_8U);
   for (std::size_t p = 0; p < n; ++p) {
@@ -163,6 +171,10 @@ HoleFillCounts fill_holes(DepthImage& depth, const HoleFillSettings& s, std::vec
     const bool done = z > 0;
     counts.filled_px += done;
     if (filled && done) (*filled)[p] = 1;
+    // What the camera proved along this ray: the fill where it continues one surface; across a
+    // depth edge only up to the nearer side (the true surface may lie anywhere from the near
+    // side to the far one: a grazing face, a side the dropout hides).
+    if (seen_z) (*seen_z)[p] = !done ? 0.0f : c.edge[p] ? std::min(z, c.near_z[p]) : z;
   }
   counts.unfilled_px = counts.hole_px - counts.filled_px;
   return counts;

@@ -57,7 +57,12 @@ struct HoleFillCounts {
 // Fills the small holes of `depth` in place. A hole is a pixel whose depth is 0, negative, NaN
 // or infinite; unfilled holes leave as 0. `filled` (if given) becomes one byte per pixel, 1
 // where the depth was filled. `off` changes nothing but still counts the holes. Deterministic.
+// `seen_z` (if given) becomes per pixel the depth up to which the ray is seen free: the reading,
+// or the fill where it continues one surface; for a pixel filled across a depth edge, the
+// nearer side's depth (the fill is the far side, for the cloud: no phantom surface; the camera
+// did not see how far free space reaches along that ray); 0 for a hole left unfilled.
 // InputError when the image's size does not match its width and height.
-HoleFillCounts fill_holes(DepthImage& depth, const HoleFillSettings& s, std::vector<std::uint8_t>* filled = nullptr);
+HoleFillCounts fill_holes(DepthImage& depth, const HoleFillSettings& s, std::vector<std::uint8_t>* filled = nullptr,
+                          std::vector<float>* seen_z = nullptr);
 
 }  // namespace pcavr::cloud

@@ -25,8 +25,11 @@ std::vector<float> reading_ranges(const cloud::OrganizedCloud& raw) {
 // The camera drops the pixels along a depth edge, and the arm's outline is one: a hole there is
 // the arm's own, not unseen space beside it (else the tool would sit in a tube of holes that
 // hugs its outline). Holes within `px` pixels of an arm pixel impose nothing, like the arm.
+// Elsewhere a pixel filled across a depth edge is seen free only up to `edge_clip_m` (its range
+// at the edge's nearer side, 0 where there is none: cloud::fill_holes' seen_z); beside the arm
+// the nearer side is the arm's own outline and the fill's far side stands.
 constexpr int kArmOutline_px = 4;
-void release_arm_outline(cloud::DepthView& v, int px) {
+void release_arm_outline(cloud::DepthView& v, int px, const std::vector<float>& edge_clip_m) {
   const int W = v.K.width, H = v.K.height;
   // Arm pixels within px along the row (a running count over the window), then along the column.
   std::vector<std::uint8_t> near(v.range_m.size(), 0);
@@ -47,8 +50,14 @@ void release_arm_outline(cloud::DepthView& v, int px) {
     for (int x = 0; x < W; ++x) {
       if (y + px < H) count[static_cast<std::size_t>(x)] += near[static_cast<std::size_t>(y + px) * W + x];
       if (y - px - 1 >= 0) count[static_cast<std::size_t>(x)] -= near[static_cast<std::size_t>(y - px - 1) * W + x];
-      float& r = v.range_m[static_cast<std::size_t>(y) * W + x];
-      if (r == cloud::DepthView::kHole && count[static_cast<std::size_t>(x)] > 0) r = cloud::DepthView::kUnconstrained;
+      const std::size_t i = static_cast<std::size_t>(y) * W + x;
+      float& r = v.range_m[i];
+      const bool by_arm = count[static_cast<std::size_t>(x)] > 0;
+      if (r == cloud::DepthView::kHole && by_arm) r = cloud::DepthView::kUnconstrained;
+      if (!by_arm && edge_clip_m[i] > 0 && r > edge_clip_m[i] && std::isfinite(r)) {
+        r = edge_clip_m[i];
+        v.in_cloud[i] = 0;  // the start is no cloud point now: the point constraint does not hold it
+      }
     }
   }
 }
@@ -60,7 +69,8 @@ void release_arm_outline(cloud::DepthView& v, int px) {
 cloud::DepthView make_view(const cloud::Intrinsics& K, const Iso3& T_base_cam, std::vector<float> raw_range,
                            const cloud::OrganizedCloud& filtered, const cloud::PointCloud& cloud,
                            const std::vector<std::size_t>& pix_kept, const std::vector<std::size_t>& pix_arm,
-                           const std::vector<cloud::Primitive>& arm, const cloud::DepthImage& clean, double max_range_z_m) {
+                           const std::vector<cloud::Primitive>& arm, const cloud::DepthImage& clean, double max_range_z_m,
+                           const cloud::DepthImage& filled, const std::vector<float>& seen_z) {
   cloud::DepthView v;
   v.K = K;
   v.T_cloud_cam = T_base_cam;
@@ -91,7 +101,10 @@ cloud::DepthView make_view(const cloud::Intrinsics& K, const Iso3& T_base_cam, s
   if (!arm.empty()) cloud::self_filter_model(removed, arm, &keep);
   for (std::size_t k = 0; k < keep.size(); ++k)
     if (!keep[k]) v.range_m[removed_pix[k]] = cloud::DepthView::kUnconstrained;
-  release_arm_outline(v, kArmOutline_px);
+  std::vector<float> edge_clip_m(v.range_m.size(), 0.0f);
+  for (std::size_t i = 0; i < edge_clip_m.size() && i < seen_z.size(); ++i)
+    if (seen_z[i] > 0 && seen_z[i] < filled.z_m[i]) edge_clip_m[i] = static_cast<float>(seen_z[i] * ray(i).norm());
+  release_arm_outline(v, kArmOutline_px, edge_clip_m);
   for (std::size_t i = 0; i < v.range_m.size(); ++i)
     if (v.range_m[i] == cloud::DepthView::kHole && (!(clean.z_m[i] > 0) || clean.z_m[i] > max_range_z_m))
       v.range_m[i] = static_cast<float>(max_range_z_m * ray(i).norm());
@@ -185,7 +198,7 @@ void FramePipeline::process(sim::World& world, Rng& rng, FrameResult& out, const
   // an edge is a point of the surface behind, whose body is unknown (-1).
   t0 = clock::now();
   out.filled_depth = out.depth;
-  out.holes = cloud::fill_holes(out.filled_depth, s_.hole_fill, &out.hole_filled);
+  out.holes = cloud::fill_holes(out.filled_depth, s_.hole_fill, &out.hole_filled, &out.seen_z);
   if (need_ids)
     for (std::size_t i = 0; i < N; ++i)
       if (out.hole_filled[i] && std::abs(out.filled_depth.z_m[i] - out.clean.depth.z_m[i]) <= s_.hole_fill.edge_jump_m)
@@ -301,7 +314,7 @@ void FramePipeline::process(sim::World& world, Rng& rng, FrameResult& out, const
   out.cloud_pixel.assign(pix_kept.begin(), pix_kept.end());
   out.view = make_view(out.K, out.T_base_cam_est, std::move(raw_range), filt, out.cloud, pix_kept, pix_arm,
                        s_.self_filter == "none" ? std::vector<cloud::Primitive>{} : arm,
-                       out.clean.depth, s_.kinect.noise.max_range_m);
+                       out.clean.depth, s_.kinect.noise.max_range_m, out.filled_depth, out.seen_z);
   out.times.self_filter = seconds_since(t0);
 
   // Clusters: centroids in the base frame (eq. 14) from the final cloud, names from the truth.

@@ -113,6 +113,7 @@ struct FrameResult {
   cloud::DepthImage depth;           // noisy depth (clean with noise off), as the sensor gives it
   cloud::DepthImage filled_depth;    // `depth` with its small holes filled: the cloud is built from it
   std::vector<std::uint8_t> hole_filled;  // per pixel, 1 where filled_depth was filled
+  std::vector<float> seen_z;         // per pixel, depth up to which its ray is seen free (cloud::fill_holes)
   cloud::HoleFillCounts holes;       // holes of `depth`, and how many of their pixels were filled
   cloud::LabelImage body_id;         // true body per pixel of `filled_depth` (-1 none)
   cloud::LabelImage labels;          // segmentation label per pixel of the filtered cloud

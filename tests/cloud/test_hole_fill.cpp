@@ -94,6 +94,39 @@ TEST(HoleFill, FarSideNeverBridgesADepthEdge) {
   }
 }
 
+// A fill across a depth edge is the far side's depth for the cloud, but the camera saw its ray
+// free only up to the near side (the grazing face or the side of the near object the dropout
+// hid could lie anywhere between): seen_z is the near side there, the fill on one surface, the
+// reading elsewhere and 0 for a hole left unfilled.
+TEST(HoleFill, SeenFreeDepthOfAnEdgeFillStopsAtTheNearSide) {
+  DepthImage d = box_scene(0.0f, 1);
+  punch(d, kBoxU1 - 3, kBoxU1 + 3, 20, 26);  // straddles the right edge
+  punch(d, 5, 9, 50, 54);                    // on the far plane alone
+  punch(d, 60, 75, 2, 17);                   // too wide to fill
+  const DepthImage before = d;
+  std::vector<std::uint8_t> filled;
+  std::vector<float> seen_z;
+  fill_holes(d, with(HoleFillMethod::kFarSide), &filled, &seen_z);
+  ASSERT_EQ(seen_z.size(), d.z_m.size());
+  int edge_px = 0;
+  for (int v = 0; v < d.height; ++v)
+    for (int u = 0; u < d.width; ++u) {
+      const std::size_t p = static_cast<std::size_t>(v) * d.width + u;
+      if (before.z_m[p] > 0) {
+        EXPECT_EQ(seen_z[p], before.z_m[p]);
+      } else if (!filled[p]) {
+        EXPECT_EQ(seen_z[p], 0.0f);
+      } else if (u >= kBoxU1 - 3 && u < kBoxU1 + 3 && v >= 20 && v < 26) {
+        EXPECT_FLOAT_EQ(d.z_m[p], kFarM);   // the cloud gets the far side, no phantom
+        EXPECT_FLOAT_EQ(seen_z[p], kNearM);  // seen free only to the near side
+        ++edge_px;
+      } else {
+        EXPECT_FLOAT_EQ(seen_z[p], d.z_m[p]);  // one surface: the fill is what was seen
+      }
+    }
+  EXPECT_EQ(edge_px, 36);
+}
+
 TEST(HoleFill, InpaintPhantomsAcrossADepthEdgeAreCounted) {
   // Not a requirement on cv::inpaint: the count shows why far_side is the default.
   for (auto alg : {InpaintAlgorithm::kTelea, InpaintAlgorithm::kNs}) {
