@@ -52,17 +52,29 @@ bool OnsetDetector::step(double f_N, double z_tcp_m) {
   above_ = f_N > onset_N_ ? above_ + 1 : 0;
   if (above_ < samples_) return false;
   detected_ = true;
-  // Walk back from the first sample of the run above the threshold to the last one below touch_N.
-  long i = n_ - samples_ - 1;
+  // Walk back from the first sample of the run above the threshold through the earlier brief
+  // touches (bounces), stopping after quiet_samples_ without one, then from the first touch to
+  // the last sample before it whose mean force is below touch_N.
   const long oldest = std::max<long>(0, n_ - kHistory);
-  // Stop where the mean force of the `samples_` samples ending at i is below touch_N (a single
-  // sample dips below it by noise well inside the contact).
+  // Mean force of the `samples_` samples ending at j (a single sample dips below touch_N by
+  // noise well inside the contact; the arm's own vibration in free air reaches about 0.35 N
+  // over 5 samples, an impact of a bounce several N).
   const auto mean_at = [&](long j) {
     double s = 0;
     for (int q = 0; q < samples_; ++q) s += f_[static_cast<int>((j - q) % kHistory)];
     return s / samples_;
   };
   const long oldest_window = oldest + samples_;
+  long i = n_ - samples_;  // the first sample of the run above onset_N
+  for (long j = i - 1, quiet = 0; j > oldest_window && quiet < quiet_samples_; --j) {
+    if (mean_at(j) >= onset_N_) {  // an earlier touch of this contact: a bounce
+      i = j;
+      quiet = 0;
+    } else {
+      ++quiet;
+    }
+  }
+  --i;
   while (i > oldest_window && mean_at(i) >= touch_N_) --i;
   i = std::max(i, oldest);
   z0_m_ = z_[static_cast<int>(i % kHistory)];

@@ -66,15 +66,23 @@ class SignalConditioner {
 };
 
 // Contact onset from the force: f > onset_N for `samples` consecutive samples. The displacement
-// reference is the tool height at the last sample before that where the mean force over the
-// `samples` samples ending there is below touch_N (from a ring buffer of the last kHistory
-// samples), i.e. where the tool had just not yet touched. That reference lies at most about
-// (touch_N + b·v + 2σ_f)/k inside the object (v: speed at touch, σ_f: force noise). A linear fit
-// of f against z over the onset samples was tried and was worse (the plate accelerates there).
+// reference is the tool height where the tool had just not yet touched, from a ring buffer of the
+// last kHistory samples: walking back from the onset through the brief touches before it (a
+// mean force over `samples` samples reaching onset_N without lasting: a bounce) until
+// `quiet_samples` samples pass without one, then from the first of them to the last sample
+// whose mean force over the `samples` samples ending there is below touch_N. A tool that
+// bounces on the object (touches, flies off for some ms while the object is still pressed in,
+// touches again) so keeps the height of its first touch, not that of its last flight, which lies
+// inside the object by as much as the bounces pressed it in (measured on the press task's
+// 300 N/m plate: 3.8 mm, k̂ 2.5 times the truth). That reference lies at most about
+// (touch_N + b·v + 2σ_f)/k inside the object (v: speed at the first touch, σ_f: force noise).
+// A linear fit of f against z over the onset samples was tried and was worse (the plate
+// accelerates there).
 class OnsetDetector {
  public:
   static constexpr int kHistory = 1024;
-  OnsetDetector(double onset_N, int samples, double touch_N) : onset_N_(onset_N), samples_(samples), touch_N_(touch_N) {}
+  OnsetDetector(double onset_N, int samples, double touch_N, int quiet_samples)
+      : onset_N_(onset_N), samples_(samples), touch_N_(touch_N), quiet_samples_(quiet_samples) {}
   // Returns true on the sample contact is detected (once).
   bool step(double f_N, double z_tcp_m);
   bool in_contact() const { return detected_; }
@@ -84,6 +92,7 @@ class OnsetDetector {
   double onset_N_;
   int samples_;
   double touch_N_;
+  int quiet_samples_;
   std::array<double, kHistory> z_{}, f_{};
   long n_ = 0;
   int above_ = 0;

@@ -125,7 +125,7 @@ ContactRun run_contact_scenario(const ContactScenario& sc) {
   const MeasurementSettings& me = sc.measurement;
   Rng rng = make_rng(static_cast<std::uint64_t>(sc.seed), 1);
   std::normal_distribution<double> gauss(0.0, 1.0);
-  OnsetDetector onset(me.onset_force_N, me.onset_samples, me.touch_force_N);
+  OnsetDetector onset(me.onset_force_N, me.onset_samples, me.touch_force_N, me.touch_quiet_samples);
   SignalConditioner cond(me.filter_cutoff_hz, 1000.0);
   LowPass2State truth_lp;
   const int decimation = static_cast<int>(std::lround(1000.0 / sc.estimators.rate_hz));

@@ -87,7 +87,8 @@ struct MeasurementSettings {
   double filter_cutoff_hz = 20.0;          // 2nd-order Butterworth on x and f (same filter)
   double onset_force_N = 1.0;              // contact when f > this ...
   int onset_samples = 5;                   // ... for this many consecutive samples
-  double touch_force_N = 0.2;              // x = 0 at the last sample before onset with f below this
+  double touch_force_N = 0.2;              // x = 0 at the last sample before the first touch with f below this
+  int touch_quiet_samples = 300;           // bounces before the onset within this many samples of each other are one contact
   double release_force_N = 0.3;            // contact lost when the filtered force falls below this
 
   template <class V>
@@ -100,6 +101,9 @@ struct MeasurementSettings {
     v("onset_force_N", onset_force_N, "contact onset threshold (N)", Range{0.0, 1000.0});
     v("onset_samples", onset_samples, "samples above the threshold for onset", Range{1, 1000});
     v("touch_force_N", touch_force_N, "force below which the tool had not touched yet (N)", Range{0.0, 1000.0});
+    v("touch_quiet_samples", touch_quiet_samples,
+      "samples without a touch that separate two contacts (bounces closer than this are one: x = 0 at the first)",
+      Range{1, 1000});
     v("release_force_N", release_force_N, "filtered force below which contact is lost (N)", Range{0.0, 1000.0});
   }
 };

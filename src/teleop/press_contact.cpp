@@ -8,7 +8,8 @@ namespace pcavr::teleop {
 PressSlave::PressSlave(sim::World& world, const PressSettings& s, std::uint64_t seed, double dt_s)
     : s_(s),
       cell_(std::make_unique<contact::ContactCell>(world)),
-      onset_(s.measurement.onset_force_N, s.measurement.onset_samples, s.measurement.touch_force_N),
+      onset_(s.measurement.onset_force_N, s.measurement.onset_samples, s.measurement.touch_force_N,
+             s.measurement.touch_quiet_samples),
       conditioner_(s.measurement.filter_cutoff_hz, 1.0 / dt_s),
       affrls_(s.affrls),
       rng_(make_rng(seed, 0xc0117ac7ull)),

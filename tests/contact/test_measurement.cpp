@@ -68,7 +68,7 @@ TEST(SignalConditioner, FilterTamesEncoderQuantisationInTheAcceleration) {
 
 TEST(OnsetDetector, FindsContactAndReferencesDisplacementToTheTouchHeight) {
   // Tool descending at 3 mm/s onto a 300 N/m spring touching at z = 0.08 m, force noise 0.05 N.
-  OnsetDetector od(1.0, 5, 0.2);
+  OnsetDetector od(1.0, 5, 0.2, 300);
   Rng rng = make_rng(3);
   std::normal_distribution<double> g(0, 0.05);
   long detected_at = -1;
@@ -86,8 +86,47 @@ TEST(OnsetDetector, FindsContactAndReferencesDisplacementToTheTouchHeight) {
   EXPECT_GT(od.z0_m(), 0.08 - (0.2 + 2 * 0.05) / 300);
 }
 
+// A tool that bounces: an impact on the plate at rest (z = 0.08 m, 300 N/m; 3 samples of up to
+// 8 N, too short for an onset), 40 ms of flight 3.5-4 mm below the touch height while the plate is
+// still pressed in, then the press. The reference is the impact's height, not the last flight's.
+TEST(OnsetDetector, ABouncingToolKeepsTheHeightOfItsFirstTouch) {
+  OnsetDetector od(1.0, 5, 0.2, 300);
+  Rng rng = make_rng(5);
+  std::normal_distribution<double> g(0, 0.05);
+  for (int n = 0; n < 500; ++n) ASSERT_FALSE(od.step(g(rng), 0.085 - 0.00001 * n));  // down to 0.08 m
+  for (double f : {8.0, 3.0, 1.5}) ASSERT_FALSE(od.step(f + g(rng), 0.08));
+  for (int n = 0; n < 40; ++n) ASSERT_FALSE(od.step(g(rng), 0.0765 - 0.0000125 * n));  // flight above the pressed-in plate
+  bool detected = false;
+  for (int n = 0; n < 200 && !detected; ++n) {
+    const double z = 0.076 - 0.00001 * n;
+    detected = od.step(300 * (0.08 - z) + g(rng), z);
+  }
+  ASSERT_TRUE(detected);
+  EXPECT_LE(od.z0_m(), 0.08 + 2e-5);
+  EXPECT_GT(od.z0_m(), 0.08 - (0.2 + 2 * 0.05) / 300);  // the flight's 0.0760-0.0765 m would fail this
+}
+
+// A touch that ended more than quiet_samples before is another contact: the reference is the
+// height where the current one began.
+TEST(OnsetDetector, AnEarlierContactAfterAQuietSpellIsNotTheReference) {
+  OnsetDetector od(1.0, 5, 0.2, 300);
+  Rng rng = make_rng(6);
+  std::normal_distribution<double> g(0, 0.05);
+  for (int n = 0; n < 100; ++n) ASSERT_FALSE(od.step(g(rng), 0.1));
+  for (int n = 0; n < 3; ++n) ASSERT_FALSE(od.step(2.0 + g(rng), 0.09));  // an impact on something at 0.09 m
+  for (int n = 0; n < 400; ++n) ASSERT_FALSE(od.step(g(rng), 0.085));      // 0.4 s without a touch
+  bool detected = false;
+  for (long n = 0; n < 5000 && !detected; ++n) {
+    const double z = 0.081 - 0.003 * n / 1000.0;
+    detected = od.step(300 * std::max(0.0, 0.08 - z) + g(rng), z);
+  }
+  ASSERT_TRUE(detected);
+  EXPECT_LE(od.z0_m(), 0.08 + 1e-5);
+  EXPECT_GT(od.z0_m(), 0.08 - (0.2 + 2 * 0.05) / 300);
+}
+
 TEST(OnsetDetector, NoiseAloneDoesNotTriggerOnset) {
-  OnsetDetector od(1.0, 5, 0.2);
+  OnsetDetector od(1.0, 5, 0.2, 300);
   Rng rng = make_rng(4);
   std::normal_distribution<double> g(0, 0.2);  // 5 sigma threshold
   for (int n = 0; n < 20000; ++n) EXPECT_FALSE(od.step(g(rng), 0.1));
