@@ -28,5 +28,10 @@ seed: 1
 expect:
   reached: true
   collisions: {max: 0}
-  time_to_target_s: {max: 8.0}
+  # Slave arrival. Paper 000's subjects took 5.09 s on average to T2 in Environment II (the
+  # papers give no spread; the fitted operators' Environment II sd is 3.98 s, docs/study.md);
+  # mean + 2 sd is 13.0 s, and the slave arrives 1.3 s after the operator on average (7.06 vs
+  # 5.77 s): 14.3 s. The earlier 8.0 s, set for a faster simulated operator, is the mean + 0.7 sd:
+  # a quarter of the subjects' trials would fail it.
+  time_to_target_s: {max: 14.3}
   max_force_N: {max: 3.3}

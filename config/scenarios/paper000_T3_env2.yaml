@@ -28,5 +28,10 @@ seed: 1
 expect:
   reached: true
   collisions: {max: 0}
-  time_to_target_s: {max: 8.0}
+  # Slave arrival. Paper 000's subjects took 10.2 s on average to T3 in Environment II: the
+  # earlier 8.0 s, set for a faster simulated operator, lies below their mean. The mean + 2 sd
+  # (the fitted operators' Environment II sd, 5.45 s, docs/study.md; the papers give none) plus
+  # the slave's mean lag behind the operator (1.57 s) is 22.7 s, beyond the 20 s run: the bound
+  # is the run, reaching T3 at all.
+  time_to_target_s: {max: 20.0}
   max_force_N: {max: 3.3}
