@@ -35,3 +35,9 @@ expect:
   # a quarter of the subjects' trials would fail it.
   time_to_target_s: {max: 14.3}
   max_force_N: {max: 3.3}
+expect_kinect:                # on the synthetic Kinect (static and live) instead
+  # The simulated operator plans on the displayed points and so takes the red box's shadow (which
+  # the camera never saw free) for free space; the seen-free constraint holds the proxy there
+  # (seed 5: 3.5 s at (0.10, -0.38, 0.06) behind the box) until the operator retreats and comes
+  # over the box: 17.4 s. What a task loses when unseen space is forbidden; the bound is the run.
+  time_to_target_s: {max: 20.0}
