@@ -10,7 +10,9 @@ namespace pcavr::config {
 
 std::string BodyOrPoint::str() const {
   if (!point_m) return body;
-  return "[" + format_double(point_m->x()) + ", " + format_double(point_m->y()) + ", " + format_double(point_m->z()) + "]";
+  std::string s = "[";  // appended, not "[" + ...: GCC 12 warns falsely (-Wrestrict) on a literal + string
+  s += format_double(point_m->x()) + ", " + format_double(point_m->y()) + ", " + format_double(point_m->z()) + "]";
+  return s;
 }
 
 void Loader::finish() const {
