@@ -11,25 +11,9 @@
 namespace pcavr {
 
 void write_file_atomic(const std::filesystem::path& path, const std::string& content) {
-  std::filesystem::path tmp = path;
-  tmp += ".partial";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw RuntimeError(path.string() + ": cannot open for writing");
-    out.write(content.data(), static_cast<std::streamsize>(content.size()));
-    out.flush();
-    if (!out) {
-      std::error_code ec;
-      std::filesystem::remove(tmp, ec);
-      throw RuntimeError(path.string() + ": write failed");
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::filesystem::remove(tmp, ec);
-    throw RuntimeError(path.string() + ": cannot move into place: " + ec.message());
-  }
+  AtomicFileStream out(path);
+  out.write(content);
+  out.commit();
 }
 
 AtomicFileStream::AtomicFileStream(std::filesystem::path path) : path_(std::move(path)), tmp_(path_) {
