@@ -11,7 +11,8 @@ namespace {
 
 mjfCollision g_original[mjNGEOMTYPES][mjNGEOMTYPES] = {};
 std::atomic<long> g_skipped{0}, g_passed{0};
-constexpr int kPairs[][2] = {{mjGEOM_SPHERE, mjGEOM_CYLINDER}, {mjGEOM_CYLINDER, mjGEOM_CYLINDER}, {mjGEOM_CYLINDER, mjGEOM_BOX}};
+constexpr int kPairs[][2] = {{mjGEOM_SPHERE, mjGEOM_CYLINDER}, {mjGEOM_CAPSULE, mjGEOM_CYLINDER},
+                             {mjGEOM_CYLINDER, mjGEOM_CYLINDER}, {mjGEOM_CYLINDER, mjGEOM_BOX}};
 
 struct Geom {
   int type;
@@ -29,6 +30,10 @@ Geom geom(const mjModel* m, const mjData* d, int g) {
 mjtNum half_extent(const Geom& g, const mjtNum n[3]) {
   switch (g.type) {
     case mjGEOM_SPHERE: return g.size[0];
+    case mjGEOM_CAPSULE: {  // its axis segment (half length size[1]) grown by the radius
+      const mjtNum c = std::abs(g.axis(2, 0) * n[0] + g.axis(2, 1) * n[1] + g.axis(2, 2) * n[2]);
+      return g.size[1] * c + g.size[0];
+    }
     case mjGEOM_CYLINDER: {
       const mjtNum c = std::abs(g.axis(2, 0) * n[0] + g.axis(2, 1) * n[1] + g.axis(2, 2) * n[2]);
       return g.size[1] * c + g.size[0] * std::sqrt(std::max<mjtNum>(0, 1 - c * c));
@@ -52,7 +57,7 @@ mjtNum gap_on(const Geom& a, const Geom& b, mjtNum nx, mjtNum ny, mjtNum nz) {
 }
 
 // The axes in the order tried: the centre line (it separates most pairs), then each box's face
-// normals and each cylinder's axis. Stops at the first whose gap exceeds `enough`; returns the
+// normals and each cylinder's or capsule's axis. Stops at the first whose gap exceeds `enough`; returns the
 // largest gap seen.
 mjtNum gap(const Geom& a, const Geom& b, mjtNum enough = INFINITY) {
   mjtNum best = gap_on(a, b, b.pos[0] - a.pos[0], b.pos[1] - a.pos[1], b.pos[2] - a.pos[2]);
@@ -60,7 +65,7 @@ mjtNum gap(const Geom& a, const Geom& b, mjtNum enough = INFINITY) {
     if (best > enough) return best;
     if (g->type == mjGEOM_BOX) {
       for (int k = 0; k < 3 && best <= enough; ++k) best = std::max(best, gap_on(a, b, g->axis(k, 0), g->axis(k, 1), g->axis(k, 2)));
-    } else if (g->type == mjGEOM_CYLINDER) {
+    } else if (g->type == mjGEOM_CYLINDER || g->type == mjGEOM_CAPSULE) {
       best = std::max(best, gap_on(a, b, g->axis(2, 0), g->axis(2, 1), g->axis(2, 2)));
     }
   }
