@@ -36,6 +36,25 @@ struct Sampler {
     for (int i = 0; i <= nu; ++i)
       for (int j = 0; j <= nv; ++j) add(c + (-a + 2 * a * i / nu) * u + (-b + 2 * b * j / nv) * v);
   }
+  // The side of a cylinder (axis w, half height h): rings at most `spacing` apart, both ways.
+  void tube(const Vec3& c, const Vec3& u, const Vec3& v, const Vec3& w, double r, double h, int min_ring) {
+    const int k = std::max(min_ring, static_cast<int>(std::ceil(2 * M_PI * r / s.spacing_m)));
+    const int nz = std::max(1, static_cast<int>(std::ceil(2 * h / s.spacing_m)));
+    for (int j = 0; j <= nz; ++j)
+      for (int i = 0; i < k; ++i) {
+        const double phi = 2 * M_PI * i / k;
+        add(c + (-h + 2 * h * j / nz) * w + r * (std::cos(phi) * u + std::sin(phi) * v));
+      }
+  }
+  // The half sphere of radius r about c on the side of w: a Fibonacci spiral, one point per
+  // spacing^2 of area as on a sphere.
+  void dome(const Vec3& c, const Vec3& u, const Vec3& v, const Vec3& w, double r) {
+    const int n = std::max(6, static_cast<int>(2 * M_PI * r * r / (s.spacing_m * s.spacing_m)));
+    for (int i = 0; i < n; ++i) {
+      const double z = 1 - (i + 0.5) / n, rho = std::sqrt(1 - z * z), phi = M_PI * (3 - std::sqrt(5.0)) * i;
+      add(c + r * (rho * std::cos(phi) * u + rho * std::sin(phi) * v + z * w));
+    }
+  }
   void disc(const Vec3& c, const Vec3& u, const Vec3& v, double r) {
     add(c);
     for (double rho = s.spacing_m; rho <= r + 1e-9; rho += s.spacing_m) {
@@ -140,13 +159,13 @@ SceneCloud sample_uncached(const sim::World& world, const SceneCloudSettings& s,
         case mjGEOM_CYLINDER: {
           const double r = size[0], h = size[1];
           for (int sign : {-1, 1}) smp.disc(c + sign * h * az, ax, ay, r);
-          const int k = std::max(8, static_cast<int>(std::ceil(2 * M_PI * r / s.spacing_m)));
-          const int nz = std::max(1, static_cast<int>(std::ceil(2 * h / s.spacing_m)));
-          for (int j = 0; j <= nz; ++j)
-            for (int i = 0; i < k; ++i) {
-              const double phi = 2 * M_PI * i / k;
-              smp.add(c + (-h + 2 * h * j / nz) * az + r * (std::cos(phi) * ax + std::sin(phi) * ay));
-            }
+          smp.tube(c, ax, ay, az, r, h, 8);
+          break;
+        }
+        case mjGEOM_CAPSULE: {  // the cylinder's side between two half spheres
+          const double r = size[0], h = size[1];
+          smp.tube(c, ax, ay, az, r, h, 8);
+          for (int sign : {-1, 1}) smp.dome(c + sign * h * az, ax, sign * ay, sign * az, r);
           break;
         }
         case mjGEOM_SPHERE: {

@@ -1,7 +1,7 @@
 #pragma once
 // The "static cloud" option without a camera: the environment's surfaces sampled exactly from
-// the MuJoCo scene (boxes, cylinders, spheres; planes are skipped), labelled per body, cropped to
-// the workspace. It stands for a perfect depth sensor: the constraint engine sees every face at
+// the MuJoCo scene (boxes, cylinders, spheres, capsules; planes are skipped), labelled per body,
+// cropped to the workspace. It stands for a perfect depth sensor: the constraint engine sees every face at
 // a uniform spacing, without noise, occlusion or registration error.
 #include <string>
 #include <vector>

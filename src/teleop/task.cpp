@@ -42,6 +42,7 @@ Vec3 goal_point(const sim::World& world, const std::string& target_body, double 
     const Vec3 c(d->geom_xpos[3 * g], d->geom_xpos[3 * g + 1], d->geom_xpos[3 * g + 2]);
     double half = m->geom_size[3 * g + (m->geom_type[g] == mjGEOM_CYLINDER ? 1 : 2)];
     if (m->geom_type[g] == mjGEOM_SPHERE) half = m->geom_size[3 * g];
+    if (m->geom_type[g] == mjGEOM_CAPSULE) half = m->geom_size[3 * g + 1] + m->geom_size[3 * g];  // standing
     if (c.z() + half > top) {
       top = c.z() + half;
       centre = c;
