@@ -2,7 +2,7 @@
 # operator presses the mass-damper-spring plate of scenes/contact_cell.xml, the slave identifies
 # the contact (m, b, k) with affRLS at 1 kHz from the noisy wrist F/T force, and the master renders
 # the identified model (config/scenarios/paper001_press_env2.yaml). Every episode's plate is drawn
-# (randomize.plate_*) with the table, light, camera and start of its world; the contact cell has
+# (randomize.plate_*: m, b, k and its place) with the table, light, camera and start of its world; the contact cell has
 # no obstacles and no reach targets, so those ranges draw nothing. Episode i takes environment
 # i mod 2 and profile (i / 2) mod 2; its seeds derive from `seed` and i only.
 name: press
@@ -37,3 +37,4 @@ randomize:
   plate_mass_kg: {min: 0.5, max: 2.0}
   plate_damping_Ns_per_m: {min: 5.0, max: 20.0}
   plate_stiffness_N_per_m: {min: 150.0, max: 600.0}
+  plate_offset_m: {min: -0.05, max: 0.05}   # the plate (its support and S with it) x and y on the table

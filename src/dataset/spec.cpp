@@ -31,6 +31,10 @@ namespace fs = std::filesystem;
   throw InputError(file + ": " + keys + ": " + what);
 }
 
+// The contact cell's plate (0.15, -0.35, half side 0.05) stays on the table (edges at x 0.45,
+// y -0.75) and within the arm's reach when moved by up to this much on each axis.
+constexpr double kMaxPlateOffset_m = 0.2;
+
 void check_interval(const YamlNode& root, const std::string& file, const std::string& key, const Interval& r) {
   if (!(r.min <= r.max))
     fail_at(root, file, {"randomize", key}, "expected min <= max, got min " + format_double(r.min) + " > max " + format_double(r.max));
@@ -65,7 +69,7 @@ void validate(const DatasetSpec& s, const YamlNode& root) {
       {"light_diffuse", &r.light_diffuse}, {"camera_offset_m", &r.camera_offset_m}, {"camera_rot_rad", &r.camera_rot_rad}, {"start_offset_m", &r.start_offset_m},
       {"kinect_noise_scale", &r.kinect_noise_scale}, {"table_texture_contrast", &r.table_texture_contrast},
       {"plate_mass_kg", &r.plate_mass_kg}, {"plate_damping_Ns_per_m", &r.plate_damping_Ns_per_m},
-      {"plate_stiffness_N_per_m", &r.plate_stiffness_N_per_m}};
+      {"plate_stiffness_N_per_m", &r.plate_stiffness_N_per_m}, {"plate_offset_m", &r.plate_offset_m}};
   for (const auto& [key, iv] : ranges) check_interval(root, s.file, key, *iv);
   if (r.obstacle_count.min < 0 || r.obstacle_count.max > 3)
     fail_at(root, s.file, {"randomize", "obstacle_count"}, "expected 0 <= min <= max <= 3 (red, green, blue)");
@@ -81,6 +85,9 @@ void validate(const DatasetSpec& s, const YamlNode& root) {
   if (r.plate_mass_kg.min <= 0) fail_at(root, s.file, {"randomize", "plate_mass_kg"}, "expected min > 0");
   if (r.plate_damping_Ns_per_m.min < 0) fail_at(root, s.file, {"randomize", "plate_damping_Ns_per_m"}, "expected min >= 0");
   if (r.plate_stiffness_N_per_m.min <= 0) fail_at(root, s.file, {"randomize", "plate_stiffness_N_per_m"}, "expected min > 0");
+  if (std::abs(r.plate_offset_m.min) > kMaxPlateOffset_m || std::abs(r.plate_offset_m.max) > kMaxPlateOffset_m)
+    fail_at(root, s.file, {"randomize", "plate_offset_m"},
+            "expected within [-" + format_double(kMaxPlateOffset_m) + ", " + format_double(kMaxPlateOffset_m) + "] m (the plate stays on the table, in reach)");
   if (r.table_saturation.max > 0.35)
     fail_at(root, s.file, {"randomize", "table_saturation"}, "expected max <= 0.35 (a saturated table would join a hue class)");
 }

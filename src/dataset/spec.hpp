@@ -98,6 +98,7 @@ struct Randomization {
   Interval obstacle_size_scale{0.8, 1.2};
   double shape_change_probability = 0.3;        // an obstacle becomes a cylinder (box) of its box's (cylinder's) size
   double sphere_probability = 0.0;              // then an obstacle becomes the sphere of its footprint (0: never, no draw)
+  double capsule_probability = 0.0;             // then a non-sphere becomes a standing capsule of its footprint and height (0: never, no draw)
   Interval table_texture_contrast{0.0, 0.1};    // value difference of the table's checker squares (0: plain)
   Interval hue_jitter_deg{-8, 8};               // around the class hue (0, 120, 240 deg)
   Interval saturation{0.75, 1.0};
@@ -115,6 +116,7 @@ struct Randomization {
   Interval plate_mass_kg{0.5, 2.0};             // press scenes: the plate's m, b, k (paper 001 eq. 14)
   Interval plate_damping_Ns_per_m{5.0, 20.0};
   Interval plate_stiffness_N_per_m{150.0, 600.0};
+  Interval plate_offset_m{0.0, 0.0};            // press scenes: plate (with S) x and y, each ({0, 0}: not moved, no draw)
   double min_gap_m = 0.03;                      // between obstacle footprints, and target to obstacle
   double max_reach_m = 0.72;                    // horizontal distance of a target from the base
   template <class V>
@@ -128,6 +130,7 @@ struct Randomization {
     v("obstacle_size_scale", obstacle_size_scale, "obstacle size factor");
     v("shape_change_probability", shape_change_probability, "probability that an obstacle swaps box and cylinder", Range{0.0, 1.0});
     v("sphere_probability", sphere_probability, "probability that an obstacle becomes a sphere (after the swap)", Range{0.0, 1.0});
+    v("capsule_probability", capsule_probability, "probability that an obstacle (not a sphere) becomes a standing capsule", Range{0.0, 1.0});
     v("table_texture_contrast", table_texture_contrast, "value difference of the table's checker squares");
     v("hue_jitter_deg", hue_jitter_deg, "obstacle hue offset from its class (deg)");
     v("saturation", saturation, "obstacle colour saturation");
@@ -145,6 +148,7 @@ struct Randomization {
     v("plate_mass_kg", plate_mass_kg, "press plate mass (kg)");
     v("plate_damping_Ns_per_m", plate_damping_Ns_per_m, "press plate damping (N s/m)");
     v("plate_stiffness_N_per_m", plate_stiffness_N_per_m, "press plate stiffness (N/m)");
+    v("plate_offset_m", plate_offset_m, "press plate x/y offset on the table, the start site with it (m)");
     v("min_gap_m", min_gap_m, "clearance between objects (m)", Range{0.0, 1.0});
     v("max_reach_m", max_reach_m, "largest horizontal target distance from the base (m)", Range{0.1, 2.0});
   }

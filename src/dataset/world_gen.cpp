@@ -117,7 +117,7 @@ double uniform(Rng& rng, const Interval& r) { return std::uniform_real_distribut
 // Horizontal distance from p to the obstacle's footprint (its yawed rectangle or its circle).
 double footprint_distance(const ObstacleDraw& o, const Vec3& p) {
   const double dx = p.x() - o.pos_m.x(), dy = p.y() - o.pos_m.y();
-  if (o.type == "cylinder" || o.type == "sphere") return std::max(0.0, std::hypot(dx, dy) - o.size_scale * o.size_m.x());
+  if (o.type != "box") return std::max(0.0, std::hypot(dx, dy) - o.size_scale * o.size_m.x());  // round
   const double c = std::cos(o.yaw_rad), s = std::sin(o.yaw_rad);
   const double lx = c * dx + s * dy, ly = -s * dx + c * dy;  // in the box's frame
   const double ex = std::max(0.0, std::abs(lx) - o.size_scale * o.size_m.x());
@@ -125,11 +125,44 @@ double footprint_distance(const ObstacleDraw& o, const Vec3& p) {
   return std::hypot(ex, ey);
 }
 
+// Capsules (drawn only when enabled, after the spheres, so that the other draws are those of a
+// spec without them): an obstacle that is no sphere becomes the capsule standing in its place, as
+// tall as it was (so it still rests on the table with its top where it was), its radius the
+// footprint's larger half side but at most 3/4 of the half height, so that it keeps a straight
+// part. One draw per obstacle, spheres included.
+void draw_capsules(const Randomization& r, Rng& rng, WorldDraw& w) {
+  for (auto& o : w.obstacles) {
+    const bool change = std::uniform_real_distribution<double>(0.0, 1.0)(rng) < r.capsule_probability;
+    if (!change || o.type == "sphere") continue;
+    const double half_h = o.type == "cylinder" ? o.size_m.y() : o.size_m.z();
+    const double side = o.type == "box" ? std::max(o.size_m.x(), o.size_m.y()) : o.size_m.x();
+    const double radius = std::min(side, 0.75 * half_h);
+    o.size_m = Vec3(radius, half_h - radius, 0);
+    o.type = "capsule";
+    o.pos_m.z() = kTableTop_m + o.half_height_m();
+  }
+}
+
+// The press plate moved on the table, and the start S with it, so that the approach from S down
+// onto the plate is the scene's.
+void move_plate(const Randomization& r, Rng& rng, WorldDraw& w) {
+  w.plate_offset_m = Vec3(uniform(rng, r.plate_offset_m), uniform(rng, r.plate_offset_m), 0);
+  w.plate_pos_m += w.plate_offset_m;
+  w.start_m += w.plate_offset_m;
+}
+
 }  // namespace
 
 double ObstacleDraw::footprint_m() const {
-  if (type == "cylinder" || type == "sphere") return size_scale * size_m.x();
+  if (type != "box") return size_scale * size_m.x();  // cylinder, sphere and standing capsule: their radius
   return size_scale * std::hypot(size_m.x(), size_m.y());
+}
+
+double ObstacleDraw::half_height_m() const {
+  if (type == "cylinder") return size_scale * size_m.y();
+  if (type == "sphere") return size_scale * size_m.x();
+  if (type == "capsule") return size_scale * (size_m.x() + size_m.y());  // segment and end cap
+  return size_scale * size_m.z();
 }
 
 Vec3 hsv_to_rgb(const Vec3& hsv) {
@@ -184,7 +217,8 @@ WorldDraw nominal_world(const std::string& scene_path) {
     w.plate_mass_kg = numbers(inertial->Attribute("mass")).at(0);
     w.plate_damping_Ns_per_m = numbers(joint->Attribute("damping")).empty() ? 0.0 : numbers(joint->Attribute("damping"))[0];
     w.plate_stiffness_N_per_m = numbers(joint->Attribute("stiffness")).empty() ? 0.0 : numbers(joint->Attribute("stiffness"))[0];
-    w.plate_top_m = vec3_attr(plate, "pos").z() + vec3_attr(geom, "pos").z() + vec3_attr(geom, "size").z();
+    w.plate_pos_m = vec3_attr(plate, "pos");
+    w.plate_top_m = w.plate_pos_m.z() + vec3_attr(geom, "pos").z() + vec3_attr(geom, "size").z();
   }
   return w;
 }
@@ -247,10 +281,12 @@ WorldDraw draw_world(const Randomization& r, const WorldDraw& nominal, std::uint
       o.type = "sphere";
       o.pos_m.z() = kTableTop_m + o.half_height_m();
     }
+  if (r.capsule_probability > 0) draw_capsules(r, rng, w);
   if (w.has_plate) {  // drawn last: the streams of the other values are those of a scene without a plate
     w.plate_mass_kg = uniform(rng, r.plate_mass_kg);
     w.plate_damping_Ns_per_m = uniform(rng, r.plate_damping_Ns_per_m);
     w.plate_stiffness_N_per_m = uniform(rng, r.plate_stiffness_N_per_m);
+    if (r.plate_offset_m.min != 0 || r.plate_offset_m.max != 0) move_plate(r, rng, w);
   }
   return w;
 }
@@ -274,6 +310,7 @@ std::string infeasibility(const Randomization& r, const WorldDraw& w) {
   for (const auto& [name, p] : w.targets_m)
     if (std::hypot(p.x(), p.y()) > r.max_reach_m) return name + " out of reach";
   if (w.has_plate && w.start_m.z() < w.plate_top_m + kPlateStartClearance_m) return "the start S on the plate";
+  if (w.has_plate && std::hypot(w.plate_pos_m.x(), w.plate_pos_m.y()) > r.max_reach_m) return "the plate out of reach";
   return "";
 }
 
@@ -293,7 +330,8 @@ std::string world_mjcf(const std::string& scene_path, const WorldDraw& w) {
     body->SetAttribute("euler", "0 0 " + fmt(o.yaw_rad));
     TiXmlElement* geom = body->FirstChildElement("geom");
     geom->SetAttribute("type", o.type);
-    geom->SetAttribute("size", o.type == "cylinder" ? fmt(o.size_scale * o.size_m.x()) + " " + fmt(o.size_scale * o.size_m.y())
+    const bool two = o.type == "cylinder" || o.type == "capsule";  // radius, half length
+    geom->SetAttribute("size", two ? fmt(o.size_scale * o.size_m.x()) + " " + fmt(o.size_scale * o.size_m.y())
                                : o.type == "sphere" ? fmt(o.size_scale * o.size_m.x())
                                                     : fmt3(o.size_scale * o.size_m));
     const Vec3 rgb = hsv_to_rgb(o.hsv);
@@ -344,6 +382,11 @@ std::string world_mjcf(const std::string& scene_path, const WorldDraw& w) {
     joint->SetAttribute("damping", fmt(w.plate_damping_Ns_per_m));
     joint->SetAttribute("stiffness", fmt(w.plate_stiffness_N_per_m));
     joint->SetAttribute("springref", fmt(w.plate_mass_kg * 9.81 / w.plate_stiffness_N_per_m));
+    if (w.plate_offset_m != Vec3::Zero()) {  // else the scene's text, so unmoved worlds stay as they were
+      plate->SetAttribute("pos", fmt3(w.plate_pos_m));
+      if (TiXmlElement* support = find(root, "body", "plate_support"))
+        support->SetAttribute("pos", fmt3(vec3_attr(support, "pos") + w.plate_offset_m));
+    }
   }
   TiXmlPrinter printer;
   printer.SetIndent("  ");
@@ -410,6 +453,7 @@ Json draw_json(const WorldDraw& w) {
     p["mass_kg"] = w.plate_mass_kg;
     p["damping_Ns_per_m"] = w.plate_damping_Ns_per_m;
     p["stiffness_N_per_m"] = w.plate_stiffness_N_per_m;
+    if (w.plate_offset_m != Vec3::Zero()) p["offset_m"] = arr(w.plate_offset_m);  // absent: not moved (files as before)
     j["plate"] = p;
   }
   j["redraws"] = w.redraws;

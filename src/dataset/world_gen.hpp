@@ -23,11 +23,13 @@ struct ObstacleDraw {
   double yaw_rad = 0;
   double size_scale = 1;
   Vec3 hsv{0, 1, 1};          // hue (deg), saturation, value
-  std::string type = "box";   // geom type (box | cylinder | sphere)
-  Vec3 size_m = Vec3::Zero(); // geom size before the scale (half sizes; cylinder: radius, half height; sphere: radius)
+  std::string type = "box";   // geom type (box | cylinder | sphere | capsule)
+  // Geom size before the scale: box half sizes; cylinder radius, half height; sphere radius;
+  // capsule radius, half length of its (vertical) axis segment.
+  Vec3 size_m = Vec3::Zero();
   // Radius of the footprint on the table and the top's height (base frame), as drawn.
   double footprint_m() const;
-  double half_height_m() const { return size_scale * (type == "cylinder" ? size_m.y() : type == "sphere" ? size_m.x() : size_m.z()); }
+  double half_height_m() const;
   double top_m() const { return pos_m.z() + half_height_m(); }
 };
 
@@ -43,10 +45,12 @@ struct WorldDraw {
   Vec3 start_m = Vec3::Zero();  // site S
   double kinect_noise_scale = 1.0;
   // Press scenes (a body `plate` on the slide joint `plate_joint`): the plate's m, b, k (paper 001
-  // eq. 14) and its top face's height (base frame).
+  // eq. 14), its top face's height (base frame) and its horizontal offset.
   bool has_plate = false;
   double plate_mass_kg = 0, plate_damping_Ns_per_m = 0, plate_stiffness_N_per_m = 0;
   double plate_top_m = 0;
+  Vec3 plate_pos_m = Vec3::Zero();     // the plate body's position (base frame), as drawn
+  Vec3 plate_offset_m = Vec3::Zero();  // x, y from the scene's place (its support and the start S moved with it)
   int redraws = 0;              // infeasible draws before this one
 };
 

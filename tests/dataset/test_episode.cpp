@@ -119,6 +119,27 @@ TEST(Episode, SameIndexGivesTheSameBytesAndReplaysExactly) {
   fs::remove_all(tmp("b"));
 }
 
+// Worlds with capsule obstacles (randomize.capsule_probability 0.5): every episode replays from
+// its states in its stored world (MuJoCo's capsule collisions, the pre-filter's capsule pairs).
+TEST(Episode, CapsuleWorldEpisodesReplayExactly) {
+  const DatasetSpec spec = short_spec({"randomize.capsule_probability=0.5"});
+  int capsules = 0;
+  for (int index = 0; index < 4; ++index) {
+    const fs::path file = tmp("caps") / "demo.hdf5";
+    const EpisodeData e = run_episode(spec, index, tmp("wcaps").string());
+    for (const auto& o : e.world.draw.obstacles) capsules += o.kept && o.type == "capsule" ? 1 : 0;
+    write_episode_file(file, spec, e);
+    const ReplayReport r = replay_demo(file.string(), index);
+    EXPECT_GT(r.rows, 100u) << index;
+    EXPECT_LE(r.max_tool_pos_diff_m, 1e-9) << index;
+    EXPECT_LE(r.max_tool_rot_diff_rad, 1e-9) << index;
+    EXPECT_LE(r.max_contact_force_diff_N, 1e-6) << index;
+    EXPECT_LE(r.max_wrist_force_diff_N, 1e-6) << index;
+    fs::remove_all(tmp("caps"));
+  }
+  EXPECT_GT(capsules, 0);
+}
+
 TEST(Episode, ReplayOfAnotherDemoOrFileIsAnInputError) {
   const DatasetSpec spec = short_spec();
   const fs::path a = tmp("c") / "demo_000000.hdf5";

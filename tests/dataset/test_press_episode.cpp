@@ -1,8 +1,9 @@
 // Press episodes (paper 001's contact task): the stored affRLS estimates, forgetting factor and
 // forces are those an in-process run of the closed loop (make_loop / step / finish_run, what
 // `pcavr run` does) computes on the episode's stored world with its seed and plate, tick by tick,
-// and the episode's metrics are that run's; the plate is drawn within its ranges, into the model
-// file, and the episode replays from its states.
+// and the episode's metrics are that run's; the plate is drawn within its ranges (m, b, k and its
+// place on the table, the start S moved with it), into the model file, and the episode replays
+// from its states.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -19,6 +20,7 @@
 #include "dataset/replay.hpp"
 #include "dataset/spec.hpp"
 #include "dataset/world_gen.hpp"
+#include "sim/world.hpp"
 #include "teleop/loop.hpp"
 #include "teleop/outputs.hpp"
 
@@ -39,6 +41,8 @@ TEST(PressEpisode, StoredEstimatesEqualAnInProcessRunOfTheStoredWorldAndSeed) {
     const H5File f = H5File::open_read(file.string());
     const std::string g = "data/" + demo_name(index);
     ASSERT_EQ(f.attr_string(g, "task"), "press");
+    // The plate was moved (press.yaml draws its place): the run below uses the stored, moved one.
+    EXPECT_NE(f.attr_string(g, "world_draw").find("\"offset_m\""), std::string::npos) << f.attr_string(g, "world_draw");
 
     // The same world (the stored MJCF and plate), scenario and seed, run as `pcavr run` runs it.
     const EpisodePlan plan = plan_episode(spec, index);
@@ -130,6 +134,72 @@ TEST(PressEpisode, ThePlateIsDrawnWithinItsRangesIntoTheModelFile) {
   }
   EXPECT_GT(redrawn, 0);
   EXPECT_LT(redrawn, 20);
+}
+
+// The plate's place: x and y each within plate_offset_m of the scene's, two seeds two places, the
+// start S moved with it (its own offset on top), and in the model file the plate body and its
+// support where drawn, the plate's top at the scene's height.
+TEST(PressEpisode, ThePlateIsPlacedWithinItsRangeAndTheStartMovesWithIt) {
+  const DatasetSpec spec = press_spec();
+  const Randomization& r = spec.randomize;
+  ASSERT_LT(r.plate_offset_m.min, r.plate_offset_m.max);
+  const std::string scene = resolve_data_path("scenes/contact_cell.xml").string();
+  const WorldDraw nominal = nominal_world(scene);
+  EXPECT_EQ(nominal.plate_pos_m, Vec3(0.15, -0.35, 0.065));
+  const WorldDraw a = draw_world(r, nominal, 1001, 0), b = draw_world(r, nominal, 1002, 0);
+  EXPECT_NE(a.plate_pos_m.x(), b.plate_pos_m.x());
+  EXPECT_NE(a.plate_pos_m.y(), b.plate_pos_m.y());
+  for (std::uint64_t seed = 1000; seed < 1040; ++seed) {
+    const WorldDraw w = draw_world(r, nominal, seed, 0);
+    for (int axis = 0; axis < 2; ++axis) {
+      EXPECT_GE(w.plate_offset_m[axis], r.plate_offset_m.min);
+      EXPECT_LE(w.plate_offset_m[axis], r.plate_offset_m.max);
+      EXPECT_DOUBLE_EQ(w.plate_pos_m[axis], nominal.plate_pos_m[axis] + w.plate_offset_m[axis]);
+      const double start_offset = w.start_m[axis] - nominal.start_m[axis] - w.plate_offset_m[axis];
+      EXPECT_GE(start_offset, r.start_offset_m.min - 1e-12);
+      EXPECT_LE(start_offset, r.start_offset_m.max + 1e-12);
+    }
+    EXPECT_EQ(w.plate_offset_m.z(), 0.0);
+    EXPECT_EQ(w.plate_top_m, nominal.plate_top_m);
+  }
+  // Into the model: plate and support where drawn, S with them.
+  const GeneratedWorld g = generate_world(spec, scene, 1003, tmp("place").string());
+  const ModelDir dir(tmp("placed"), g.mjcf, scene_textures_dir());
+  sim::World world = sim::World::load(dir.xml().string());
+  world.reset("home");
+  mj_forward(world.model(), world.data());
+  const mjData* d = world.data();
+  const int plate = world.body_id("plate"), support = world.body_id("plate_support");
+  ASSERT_GE(plate, 0);
+  ASSERT_GE(support, 0);
+  for (int axis = 0; axis < 2; ++axis) {
+    EXPECT_NEAR(d->xpos[3 * plate + axis], g.draw.plate_pos_m[axis], 1e-9);
+    EXPECT_NEAR(d->xpos[3 * support + axis], g.draw.plate_pos_m[axis], 1e-9);  // under the plate
+    EXPECT_NEAR(d->site_xpos[3 * mj_name2id(world.model(), mjOBJ_SITE, "S") + axis], g.draw.start_m[axis], 1e-9);
+  }
+  EXPECT_NEAR(d->xpos[3 * plate + 2], 0.065, 1e-9);
+}
+
+// Without plate_offset_m (or with {0, 0}) nothing is drawn for the place and the press worlds
+// are those of before: the scene's plate text, the same m, b, k, and no offset in the draw.
+TEST(PressEpisode, AZeroPlateOffsetLeavesThePressWorldsAsTheyWere) {
+  const DatasetSpec moved = press_spec();
+  const DatasetSpec fixed = load_dataset_spec("config/dataset/press.yaml", {"randomize.plate_offset_m.min=0", "randomize.plate_offset_m.max=0"});
+  const std::string scene = resolve_data_path("scenes/contact_cell.xml").string();
+  const WorldDraw nominal = nominal_world(scene);
+  for (std::uint64_t seed = 1000; seed < 1010; ++seed) {
+    const WorldDraw w = draw_world(fixed.randomize, nominal, seed, 0), m = draw_world(moved.randomize, nominal, seed, 0);
+    EXPECT_EQ(w.plate_offset_m, Vec3::Zero());
+    EXPECT_EQ(w.plate_pos_m, nominal.plate_pos_m);
+    EXPECT_EQ(w.plate_stiffness_N_per_m, m.plate_stiffness_N_per_m);  // the place is drawn after m, b, k
+    EXPECT_EQ(w.plate_mass_kg, m.plate_mass_kg);
+    EXPECT_TRUE((w.start_m - (m.start_m - m.plate_offset_m)).isZero(1e-15));  // S moved only with the plate
+    EXPECT_EQ(draw_json(w).dump().find("offset_m"), std::string::npos);
+    EXPECT_NE(draw_json(m).dump().find("offset_m"), std::string::npos);
+    const std::string mjcf = world_mjcf(scene, w);
+    EXPECT_NE(mjcf.find("<body name=\"plate\" pos=\"0.15 -0.35 0.065\">"), std::string::npos);
+    EXPECT_NE(mjcf.find("<body name=\"plate_support\" pos=\"0.15 -0.35 -0.0\">"), std::string::npos);
+  }
 }
 
 }  // namespace

@@ -70,6 +70,23 @@ TEST(DatasetSpec, OtherBadValuesAreRejected) {
   EXPECT_NE(error_of(std::string(kBase) + "record: {decimation: 0}\n").find("decimation"), std::string::npos);
 }
 
+// The capsule probability and the plate's place: bad values name the key (and say why).
+TEST(DatasetSpec, BadCapsuleProbabilityAndPlateOffsetNameTheKey) {
+  const std::string p = error_of(std::string(kBase) + "randomize: {capsule_probability: 1.5}\n");
+  EXPECT_NE(p.find("bad.yaml"), std::string::npos) << p;
+  EXPECT_NE(p.find("capsule_probability"), std::string::npos) << p;
+  const std::string order = error_of(std::string(kBase) + "randomize: {plate_offset_m: {min: 0.02, max: -0.02}}\n");
+  EXPECT_NE(order.find("randomize.plate_offset_m"), std::string::npos) << order;
+  EXPECT_NE(order.find("min <= max"), std::string::npos) << order;
+  const std::string far = error_of(std::string(kBase) + "randomize: {plate_offset_m: {min: -0.3, max: 0.1}}\n");
+  EXPECT_NE(far.find("randomize.plate_offset_m"), std::string::npos) << far;
+  EXPECT_NE(far.find("on the table"), std::string::npos) << far;
+  const DatasetSpec d = parse_dataset_spec(kBase, "good.yaml");
+  EXPECT_EQ(d.randomize.capsule_probability, 0.0);  // off by default: no draw
+  EXPECT_EQ(d.randomize.plate_offset_m.min, 0.0);   // not moved by default
+  EXPECT_EQ(d.randomize.plate_offset_m.max, 0.0);
+}
+
 TEST(DatasetSpec, EpisodePlanDependsOnlyOnTheSpecAndTheIndex) {
   const DatasetSpec s = load_dataset_spec("config/dataset/example.yaml");
   const DatasetSpec fewer = load_dataset_spec("config/dataset/example.yaml", {"episodes=13"});

@@ -1,13 +1,16 @@
 // Domain randomisation: one seed gives one world, two seeds two; every drawn value lies in its
 // range; infeasible draws are recognised; a generated world loads in MuJoCo and the camera's hue
-// segmentation still finds every obstacle and the target in it.
+// segmentation still finds every obstacle and the target in it. Capsule obstacles stand on the
+// table within their ranges, are segmented, and the scene cloud samples them on their surface.
 #include <gtest/gtest.h>
 
 #include <map>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <random>
 
 #include "core/files.hpp"
 #include "core/rng.hpp"
@@ -16,6 +19,7 @@
 #include "dataset/world_gen.hpp"
 #include "sensor/frame_pipeline.hpp"
 #include "sim/world.hpp"
+#include "teleop/scene_cloud.hpp"
 
 namespace pcavr::dataset {
 namespace {
@@ -183,6 +187,127 @@ TEST(WorldGen, SegmentationFindsSphereObstaclesToo) {
   const auto shapes = check_segmentation(spec, {3u, 8u, 21u, 34u, 55u});
   ASSERT_TRUE(shapes.count("sphere"));
   EXPECT_GT(shapes.at("sphere"), 0);
+}
+
+TEST(WorldGen, SegmentationFindsCapsuleObstaclesToo) {
+  const DatasetSpec spec = load_dataset_spec("config/dataset/example.yaml", {"randomize.capsule_probability=0.5"});
+  const auto shapes = check_segmentation(spec, {3u, 8u, 21u, 34u, 55u});
+  ASSERT_TRUE(shapes.count("capsule"));
+  EXPECT_GT(shapes.at("capsule"), 0);
+}
+
+// At 0.5 about half the obstacles that are no sphere become capsules: standing, as tall as the
+// obstacle was (resting on the table, top where it was), radius the footprint's larger half side
+// but at most 3/4 of the half height. Every other drawn value is the draw without capsules.
+TEST(WorldGen, CapsuleDrawsStandOnTheTableWithinTheirRanges) {
+  const DatasetSpec base = load_dataset_spec("config/dataset/example.yaml", {"randomize.sphere_probability=0.2"});
+  const DatasetSpec spec =
+      load_dataset_spec("config/dataset/example.yaml", {"randomize.sphere_probability=0.2", "randomize.capsule_probability=0.5"});
+  const Randomization& r = spec.randomize;
+  const WorldDraw nominal = nominal_world(kScene);
+  int capsules = 0, spheres = 0, others = 0;
+  for (std::uint64_t seed = 1; seed <= 200; ++seed) {
+    const WorldDraw w = draw_world(r, nominal, seed, 0);
+    const WorldDraw without = draw_world(base.randomize, nominal, seed, 0);
+    for (std::size_t k = 0; k < w.obstacles.size(); ++k) {
+      const ObstacleDraw& o = w.obstacles[k];
+      const ObstacleDraw& b = without.obstacles[k];
+      EXPECT_EQ(o.kept, b.kept);
+      EXPECT_EQ(o.pos_m.x(), b.pos_m.x());
+      EXPECT_EQ(o.pos_m.y(), b.pos_m.y());
+      EXPECT_EQ(o.yaw_rad, b.yaw_rad);
+      EXPECT_EQ(o.size_scale, b.size_scale);
+      EXPECT_EQ(o.hsv, b.hsv);
+      EXPECT_TRUE(in(o.size_scale, r.obstacle_size_scale));
+      EXPECT_TRUE(in(o.pos_m.x() - nominal.obstacles[k].pos_m.x(), r.obstacle_offset_m));
+      if (o.type != "capsule") {
+        EXPECT_EQ(o.type, b.type);
+        (o.type == "sphere" ? spheres : others) += 1;
+        continue;
+      }
+      ++capsules;
+      EXPECT_NE(b.type, "sphere") << seed;  // spheres stay spheres
+      const double half_h = b.type == "cylinder" ? b.size_m.y() : b.size_m.z();
+      const double side = b.type == "box" ? std::max(b.size_m.x(), b.size_m.y()) : b.size_m.x();
+      EXPECT_DOUBLE_EQ(o.size_m.x(), std::min(side, 0.75 * half_h)) << seed;
+      EXPECT_GT(o.size_m.y(), 0.0) << seed;
+      EXPECT_NEAR(o.half_height_m(), b.half_height_m(), 1e-12) << seed;  // as tall
+      EXPECT_NEAR(o.pos_m.z() - o.half_height_m(), -0.10, 1e-12) << seed;  // on the table
+      EXPECT_NEAR(o.top_m(), b.top_m(), 1e-12) << seed;
+      EXPECT_LE(o.footprint_m(), b.footprint_m() + 1e-12) << seed;
+    }
+    // The rest of the world is the draw without capsules.
+    EXPECT_EQ(w.targets_m, without.targets_m);
+    EXPECT_EQ(w.table_hsv, without.table_hsv);
+    EXPECT_EQ(w.camera_pos_m, without.camera_pos_m);
+    EXPECT_EQ(w.start_m, without.start_m);
+    EXPECT_EQ(w.table_contrast, without.table_contrast);
+  }
+  // 600 obstacles, about 20 % spheres, half of the rest capsules.
+  EXPECT_GT(capsules, 160);
+  EXPECT_LT(capsules, 320);
+  EXPECT_GT(spheres, 60);
+  EXPECT_GT(others, 160);
+}
+
+// The scene cloud of a capsule world: every point of a capsule's cluster lies on the analytic
+// capsule (its axis segment grown by the radius, from the MuJoCo model) within 0.1 mm, and every
+// part of that surface has a sample within the spacing.
+TEST(WorldGen, SceneCloudSamplesCapsulesOnTheirSurface) {
+  const DatasetSpec spec = load_dataset_spec("config/dataset/example.yaml", {"randomize.capsule_probability=0.5"});
+  const teleop::SceneCloudSettings s;
+  int checked = 0;
+  for (std::uint64_t seed : {3u, 8u, 21u}) {
+    const GeneratedWorld g = generate_world(spec, kScene, seed, work("c"));
+    const ModelDir dir(work("cloud"), g.mjcf, scene_textures_dir());
+    sim::World world = sim::World::load(dir.xml().string());
+    world.reset("home");
+    mj_forward(world.model(), world.data());
+    const teleop::SceneCloud sc = teleop::sample_scene_cloud(world, s, "target_T2");
+    for (const auto& o : g.draw.obstacles) {
+      if (!o.kept || o.type != "capsule") continue;
+      const int geom = mj_name2id(world.model(), mjOBJ_GEOM, o.body.c_str());
+      ASSERT_GE(geom, 0);
+      ASSERT_EQ(world.model()->geom_type[geom], mjGEOM_CAPSULE);
+      const mjtNum* size = world.model()->geom_size + 3 * geom;
+      const double r = size[0], h = size[1];
+      const Vec3 c(world.data()->geom_xpos[3 * geom], world.data()->geom_xpos[3 * geom + 1], world.data()->geom_xpos[3 * geom + 2]);
+      const Vec3 axis(world.data()->geom_xmat[9 * geom + 2], world.data()->geom_xmat[9 * geom + 5], world.data()->geom_xmat[9 * geom + 8]);
+      EXPECT_NEAR(axis.z(), 1.0, 1e-9) << o.body << " stands";
+      const auto surface_distance = [&](const Vec3& p) {
+        const double t = std::clamp((p - c).dot(axis), -h, h);
+        return std::abs((p - (c + t * axis)).norm() - r);
+      };
+      std::int32_t label = -1;
+      for (const auto& cl : sc.clusters)
+        if (cl.name == o.body) label = cl.label;
+      ASSERT_GE(label, 0) << o.body;
+      std::vector<Vec3> pts;
+      for (std::size_t i = 0; i < sc.cloud.size(); ++i)
+        if (sc.cloud.label[i] == label) pts.push_back(sc.cloud.p_m[i].cast<double>());
+      ASSERT_GT(pts.size(), 500u) << o.body;
+      for (const Vec3& p : pts) ASSERT_LT(surface_distance(p), 1e-4) << o.body;
+      // Coverage: points spread over the surface (both caps, the side all round) each have a
+      // sample within one spacing.
+      Rng rng = make_rng(seed, 7);
+      std::uniform_real_distribution<double> u(-1.0, 1.0);
+      const Vec3 ex = axis.unitOrthogonal(), ey = axis.cross(ex);
+      for (int k = 0; k < 400; ++k) {
+        Vec3 d(u(rng), u(rng), u(rng));
+        if (d.norm() < 1e-3) continue;
+        d.normalize();
+        const double t = k % 2 ? u(rng) * h : (d.dot(axis) > 0 ? h : -h);  // side or cap
+        const Vec3 radial = k % 2 ? (d.dot(ex) * ex + d.dot(ey) * ey).normalized() : d;
+        const Vec3 q = c + t * axis + r * radial;
+        ASSERT_LT(surface_distance(q), 1e-9);
+        double nearest = 1e9;
+        for (const Vec3& p : pts) nearest = std::min(nearest, (p - q).norm());
+        EXPECT_LT(nearest, s.spacing_m) << o.body << " uncovered at " << q.transpose();
+      }
+      ++checked;
+    }
+  }
+  EXPECT_GT(checked, 0);
 }
 
 }  // namespace
