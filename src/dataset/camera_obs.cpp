@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <mutex>
+#include <optional>
 
 #include "core/json.hpp"
 #include "sensor/frame_pipeline.hpp"
@@ -15,13 +17,48 @@ void push_pose(std::vector<double>& out, const Iso3& T) {
     for (int c = 0; c < 4; ++c) out.push_back(T.matrix()(r, c));
 }
 
+std::mutex pool_mutex;
+std::optional<CameraData> pooled;  // the last episode's arrays, emptied
+
+// `d` emptied of its frames, its large arrays' capacity kept (a moved-to vector keeps it).
+void clear_frames(CameraData& d) {
+  CameraData fresh;
+  const auto take = [](auto& to, auto& from) {
+    to = std::move(from);
+    to.clear();
+  };
+  take(fresh.rgb, d.rgb);
+  take(fresh.depth_mm, d.depth_mm);
+  take(fresh.cloud_depth_mm, d.cloud_depth_mm);
+  take(fresh.labels, d.labels);
+  take(fresh.cloud_points_m, d.cloud_points_m);
+  take(fresh.cloud_labels, d.cloud_labels);
+  take(fresh.cloud_pixel, d.cloud_pixel);
+  d = std::move(fresh);
+}
+
 }  // namespace
 
+void recycle_camera_data(CameraData&& d) {
+  clear_frames(d);
+  const std::lock_guard<std::mutex> lock(pool_mutex);
+  pooled = std::move(d);
+}
+
 CameraRecorder::CameraRecorder(const sim::World& world, const std::string& settings_yaml, double rate_hz, bool cloud, bool true_labels,
-                               std::uint64_t seed)
-    : snapshot_(std::make_unique<sim::World>(world.clone())), rate_hz_(rate_hz), rng_(make_rng(seed, 3)) {
+                               std::uint64_t seed, double duration_s)
+    : snapshot_(std::make_unique<sim::World>(world.clone())), rate_hz_(rate_hz), rng_(make_rng(seed, 3)),
+      frame_(std::make_unique<sensor::FrameResult>()) {
+  {
+    const std::lock_guard<std::mutex> lock(pool_mutex);
+    if (pooled) {
+      d_ = std::move(*pooled);
+      pooled.reset();
+    }
+  }
   sensor::PipelineSettings s = sensor::load_pipeline_settings(settings_yaml);
   s.ground_truth = true_labels;  // true labels and a fresh marker registration every frame
+  s.seen_free_view = false;      // the constraints' view: not recorded
   pipeline_ = std::make_unique<sensor::FramePipeline>(*snapshot_, s);
   const auto& K = pipeline_->intrinsics();
   d_.width = K.width;
@@ -33,6 +70,12 @@ CameraRecorder::CameraRecorder(const sim::World& world, const std::string& setti
   d_.cloud = cloud;
   d_.true_labels = true_labels;
   d_.cloud_offsets.push_back(0);
+  const std::size_t frames = static_cast<std::size_t>(std::floor(duration_s * rate_hz + 1e-9)) + 1;
+  const std::size_t N = static_cast<std::size_t>(K.width) * static_cast<std::size_t>(K.height);
+  d_.rgb.reserve(frames * N * 3);
+  d_.depth_mm.reserve(frames * N);
+  if (true_labels) d_.labels.reserve(frames * N);
+  if (cloud) d_.cloud_depth_mm.reserve(frames * N);
   Json names = Json::array();
   for (int b = 0; b < world.model()->nbody; ++b) names.push_back(world.body_name(b));
   d_.body_names_json = names.dump(0);
@@ -45,7 +88,7 @@ void CameraRecorder::before_tick(const sim::World& world, long tick, double dt_s
   const double due_s = static_cast<double>(d_.frames) / rate_hz_;
   if (static_cast<double>(tick) * dt_s + 1e-9 < due_s) return;
   snapshot_->set_state(world.state());  // the tick's state, kinematics recomputed in the copy
-  sensor::FrameResult r;
+  sensor::FrameResult& r = *frame_;
   pipeline_->process(*snapshot_, rng_, r);
   const std::size_t N = static_cast<std::size_t>(d_.width) * static_cast<std::size_t>(d_.height);
   d_.time_s.push_back(world.data()->time);

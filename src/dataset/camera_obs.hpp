@@ -15,6 +15,10 @@
 #include "sim/world.hpp"
 
 namespace pcavr::sensor {
+struct FrameResult;
+}
+
+namespace pcavr::sensor {
 class FramePipeline;
 }
 
@@ -42,13 +46,21 @@ struct CameraData {
   std::string body_names_json;             // ["world", "table", ...] indexed by body id
 };
 
+// A worker process writes episode after episode: each episode's frame arrays (hundreds of MB,
+// so mmap'ed by malloc) are handed back once written and the next episode's recorder takes them
+// over, capacity kept. Freed and allocated anew, every page of them was faulted in again: a
+// quarter of a camera frame's time on this machine.
+void recycle_camera_data(CameraData&& d);
+
 class CameraRecorder {
  public:
   // `settings_yaml`: the pipeline settings (config/sensor/kinect_v1.yaml or the episode's scaled copy).
   // `true_labels`: the pipeline's ground truth on (true body per pixel, the camera re-registered
   // from the marker every frame); off, the camera is registered on the first frame, as in the loop.
+  // `duration_s`: the episode's limit; the frames' arrays are sized for it once (growing them frame
+  // by frame copied and page-faulted each frame's megabytes again).
   CameraRecorder(const sim::World& world, const std::string& settings_yaml, double rate_hz, bool cloud, bool true_labels,
-                 std::uint64_t seed);
+                 std::uint64_t seed, double duration_s);
   ~CameraRecorder();
   // Before step() of tick `tick`: captures a frame of the world's current state when one is due.
   void before_tick(const sim::World& world, long tick, double dt_s);
@@ -59,6 +71,7 @@ class CameraRecorder {
   std::unique_ptr<sensor::FramePipeline> pipeline_;
   double rate_hz_;
   Rng rng_;
+  std::unique_ptr<sensor::FrameResult> frame_;  // reused: its buffers are allocated once
   CameraData d_;
 };
 

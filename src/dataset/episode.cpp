@@ -256,7 +256,8 @@ EpisodeData run_episode(const DatasetSpec& spec, int index, const std::string& w
   Recorder rec;
   if (s.task->contact_signals()) rec.add_press();
   std::unique_ptr<CameraRecorder> camera;
-  if (cam.enabled) camera = std::make_unique<CameraRecorder>(world, cam_config, cam.rate_hz, cam.cloud, cam.true_labels, e.plan.world_seed);
+  if (cam.enabled) camera = std::make_unique<CameraRecorder>(world, cam_config, cam.rate_hz, cam.cloud, cam.true_labels, e.plan.world_seed,
+                                                          sc.duration_s);
   std::vector<double> state_row(static_cast<std::size_t>(1 + e.nq + e.nv));
   while (!s.done) {
     const bool row = s.tick % e.decimation == 0;

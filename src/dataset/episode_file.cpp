@@ -29,7 +29,7 @@ std::string temporary_path(const fs::path& path) {
 
 namespace {
 
-void write_camera(H5File& f, const std::string& g, const CameraData& c, int gzip) {
+void write_camera(H5File& f, const std::string& g, const CameraData& c, int gzip, int cloud_gzip) {
   const std::size_t F = c.frames, H = static_cast<std::size_t>(c.height), W = static_cast<std::size_t>(c.width);
   f.group(g);
   f.attr(g, "num_frames", static_cast<long long>(F));
@@ -67,7 +67,7 @@ void write_camera(H5File& f, const std::string& g, const CameraData& c, int gzip
   f.write(g + "/marker_found", H5Type::kI8, c.marker_found.data(), {F});
   if (!c.cloud) return;
   const std::size_t P = c.cloud_pixel.size();
-  f.write(g + "/cloud_points_m", H5Type::kF32, c.cloud_points_m.data(), {P, 3}, gzip);
+  f.write(g + "/cloud_points_m", H5Type::kF32, c.cloud_points_m.data(), {P, 3}, cloud_gzip);
   f.attr(g + "/cloud_points_m", "frame", std::string("base (registered with T_base_cam_est)"));
   f.attr(g + "/cloud_points_m", "unit", std::string("m"));
   f.write(g + "/cloud_depth_mm", H5Type::kU16, c.cloud_depth_mm.data(), {F, H, W}, gzip);
@@ -142,7 +142,7 @@ void write_body(H5File& f, const DatasetSpec& spec, const EpisodeData& e) {
   Json bodies = Json::array();
   for (const auto& b : e.event_bodies) bodies.push_back(b);
   f.attr(g + "/collision_events", "bodies", bodies.dump(0));
-  if (e.has_camera) write_camera(f, g + "/camera", e.camera, spec.record.camera.gzip);
+  if (e.has_camera) write_camera(f, g + "/camera", e.camera, spec.record.camera.gzip, spec.record.camera.cloud_gzip);
 }
 
 }  // namespace

@@ -78,7 +78,7 @@ void remove_stale_work(const fs::path& work) {
 }
 
 void run_one(const DatasetSpec& spec, const fs::path& dir, int index, Shared& sh, int n_pending, bool progress) {
-  const EpisodeData e = run_episode(spec, index, work_dir(dir, index));
+  EpisodeData e = run_episode(spec, index, work_dir(dir, index));
   // The side outputs first: the episode file marks the episode done.
   if (e.has_camera && spec.record.camera.preview_mp4) {
     char name[40];
@@ -88,6 +88,7 @@ void run_one(const DatasetSpec& spec, const fs::path& dir, int index, Shared& sh
   if (e.has_camera && spec.record.camera.tum) write_tum_episode(dir / "tum" / demo_name(index), e.camera);
   const fs::path path = episode_path(dir, index);
   write_episode_file(path, spec, e);
+  if (e.has_camera) recycle_camera_data(std::move(e.camera));
   sh.redraws += e.world.draw.redraws;
   sh.samples += static_cast<long>(e.rows);
   sh.bytes += static_cast<long long>(fs::file_size(path));

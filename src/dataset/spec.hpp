@@ -162,7 +162,10 @@ struct CameraRecordSettings {
   std::string config = "config/sensor/kinect_v1.yaml";  // pipeline settings (noise scaled per episode)
   bool preview_mp4 = false;    // DIR/previews/demo_<i>.mp4 of the RGB frames (OpenCV)
   bool tum = false;            // DIR/tum/demo_<i>/: the frames also in the TUM RGB-D layout (--layout tum)
-  int gzip = 4;                // compression level of the images (0: none)
+  int gzip = 1;                // compression level of the images (0: none; 4 gave 3 % smaller files for 7 ms a frame)
+  // The cloud's float32 points hold the sensor's noise: gzip shrinks them only 1.45x, at about
+  // 30 MB/s (some 35 ms of a 30 Hz frame's 33), so by default they are stored uncompressed.
+  int cloud_gzip = 0;
   template <class V>
   void visit(V& v) {
     using config::Range;
@@ -174,6 +177,7 @@ struct CameraRecordSettings {
     v("preview_mp4", preview_mp4, "write an MP4 preview of each episode's RGB frames");
     v("tum", tum, "also write each episode's frames in the TUM RGB-D layout of pcavr capture");
     v("gzip", gzip, "gzip level of the camera datasets", Range{0, 9});
+    v("cloud_gzip", cloud_gzip, "gzip level of the cloud's float32 points (0: none)", Range{0, 9});
   }
 };
 

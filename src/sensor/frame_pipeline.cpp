@@ -255,7 +255,7 @@ void FramePipeline::process(sim::World& world, Rng& rng, FrameResult& out, const
   cloud::depth_to_organized(out.filled_depth, &out.clean.rgb, out.K, org, &warn);
   if (!warn.empty()) out.warning = warn;
   out.points_valid = org.valid;
-  std::vector<float> raw_range = reading_ranges(org);
+  std::vector<float> raw_range = s_.seen_free_view ? reading_ranges(org) : std::vector<float>{};
   out.times.cloud = seconds_since(t0);
   t0 = clock::now();
   cloud::WorkspaceBox box{s_.workspace_min_base_m, s_.workspace_max_base_m};
@@ -318,9 +318,12 @@ void FramePipeline::process(sim::World& world, Rng& rng, FrameResult& out, const
   }
   cloud::keep_points(out.cloud, keep);
   out.cloud_pixel.assign(pix_kept.begin(), pix_kept.end());
-  out.view = make_view(out.K, out.T_base_cam_est, std::move(raw_range), filt, out.cloud, pix_kept, pix_arm,
-                       s_.self_filter == "none" ? std::vector<cloud::Primitive>{} : arm,
-                       out.clean.depth, s_.kinect.noise.max_range_m, out.filled_depth, out.seen_z);
+  if (s_.seen_free_view)
+    out.view = make_view(out.K, out.T_base_cam_est, std::move(raw_range), filt, out.cloud, pix_kept, pix_arm,
+                         s_.self_filter == "none" ? std::vector<cloud::Primitive>{} : arm,
+                         out.clean.depth, s_.kinect.noise.max_range_m, out.filled_depth, out.seen_z);
+  else
+    out.view = cloud::DepthView{};
   out.times.self_filter = seconds_since(t0);
 
   // Clusters: centroids in the base frame (eq. 14) from the final cloud, names from the truth.

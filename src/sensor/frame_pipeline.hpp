@@ -70,6 +70,9 @@ struct PipelineSettings {
   // self-filters' counts) and a fresh marker detection. Off (the closed loop, which uses only the
   // cloud), the camera is registered on the first frame and the checks are skipped.
   bool ground_truth = true;
+  // Not a file setting: whether the caller uses the frame's seen-free-space view (the closed
+  // loop's constraints do; a dataset, which does not record it, saves about 5 ms a frame).
+  bool seen_free_view = true;
 
   template <class V>
   void visit(V& v) {

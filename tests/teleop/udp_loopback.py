@@ -34,6 +34,7 @@ MASTER = "scripts/udp_master.py"
 TOLERANCE_M = 0.005
 DURATION_S = 6.5
 PROC_TIMEOUT_S = 30
+MATCH_ATTEMPTS = 3
 
 
 def fail(msg):
@@ -102,8 +103,17 @@ def max_difference_m(a, b, until_tick=None):
 
 def check_match(exe, work):
     ref = run_in_process(exe, work)
-    udp, _ = run_udp(exe, work, "udp")
-    m_ref, m = metrics(ref), metrics(udp)
+    # A master the loaded machine stalls for 100 ms is a device loss: the slave holds (correctly),
+    # and the runs part. That says nothing of the link, so such a pair is run again, at most twice.
+    for attempt in range(MATCH_ATTEMPTS):
+        udp, _ = run_udp(exe, work, "udp")
+        m = metrics(udp)
+        if m["udp"]["silent_intervals"] == 0:
+            break
+        print(f"attempt {attempt + 1}: the master fell silent {m['udp']['silent_intervals']} time(s) (machine load)")
+    else:
+        fail(f"the master fell silent in each of {MATCH_ATTEMPTS} runs")
+    m_ref = metrics(ref)
     d, at = max_difference_m(trajectory(ref), trajectory(udp))
     u = m["udp"]
     print(f"max slave tool difference {d * 1e3:.3f} mm (tick {at}), tolerance {TOLERANCE_M * 1e3:.0f} mm; "
