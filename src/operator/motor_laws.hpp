@@ -38,10 +38,18 @@ inline double cue_weight(double sd_a, double sd_b) {
 // the unit vector `bearing`; the estimate `estimate_m` (sd `sd_estimate_m`) moves towards its
 // projection on that ray by the reliability weight of the bearing (sd `sd_bearing_m` across the
 // ray), only across the ray (a bearing says nothing about the distance along it).
+// Cues that disagree by more than kCueConflictSd of their combined sd are not fused: the bearing
+// is taken to say something else (robust cue integration: Knill 2007, J. Vision 7(7):5, where
+// the weight of a discrepant cue falls to zero). A bearing pointing away from the estimate is such
+// a cue too. Without the gate a pull felt while the hand ran ahead of the lagging tool, across the
+// target's direction, put the target at the tool itself (paper000_T3_env2 on the Kinect, seed 2).
+constexpr double kCueConflictSd = 3.0;
 inline Vec3 fuse_bearing(const Vec3& estimate_m, double sd_estimate_m, const Vec3& from_m, const Vec3& bearing,
                          double sd_bearing_m) {
-  const double along = std::max(0.0, (estimate_m - from_m).dot(bearing));
+  const double along = (estimate_m - from_m).dot(bearing);
+  if (!(along > 0)) return estimate_m;
   const Vec3 on_ray = from_m + along * bearing;
+  if ((on_ray - estimate_m).norm() > kCueConflictSd * std::hypot(sd_estimate_m, sd_bearing_m)) return estimate_m;
   return estimate_m + cue_weight(sd_bearing_m, sd_estimate_m) * (on_ray - estimate_m);
 }
 

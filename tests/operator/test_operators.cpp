@@ -4,6 +4,7 @@
 #include <functional>
 
 #include "operator/device.hpp"
+#include "operator/motor_laws.hpp"
 #include "operator/scripted_operator.hpp"
 #include "operator/simulated_operator.hpp"
 
@@ -202,6 +203,28 @@ TEST(SimulatedOperator, AnAttractionBesideTheTargetMovesWhereItEnds) {
     shift += (b.final_ree - a.final_ree).dot(Vec3::UnitZ()) / 4.0;
   }
   EXPECT_GT(shift, 0.002);  // on average over 2 mm towards the point it was pulled to
+}
+
+TEST(MotorLaws, ABearingAgreeingWithTheEstimatePullsItOntoTheRayByTheCueWeights) {
+  // Estimate 0.3 m ahead, sd 5 cm; a bearing 2 cm off it at that range, sd 1 cm: Ernst & Banks'
+  // weight of the bearing is 25 / 26, so the estimate moves 25/26 of the way onto the ray.
+  const Vec3 from(0, 0, 0), estimate(0.3, 0.02, 0);
+  const Vec3 fused = fuse_bearing(estimate, 0.05, from, Vec3::UnitX(), 0.01);
+  EXPECT_NEAR(fused.x(), 0.3, 1e-12);
+  EXPECT_NEAR(fused.y(), 0.02 / 26.0, 1e-12);
+  EXPECT_NEAR(fused.z(), 0.0, 1e-12);
+}
+
+TEST(MotorLaws, ABearingThatContradictsTheEstimateLeavesItWhereItWas) {
+  // Beyond 3 combined sds (here 3 * hypot(5, 1) cm = 15.3 cm), and pointing away from it, a
+  // bearing is not fused (robust cue integration); before, a pull across the target's direction
+  // put the target at the hand.
+  const Vec3 from(0, 0, 0), estimate(0.3, 0.0, 0);
+  const Vec3 across = Vec3(0.3, 0.6, 0).normalized();  // the ray passes 26.8 cm from the estimate
+  EXPECT_EQ(fuse_bearing(estimate, 0.05, from, across, 0.01), estimate);
+  EXPECT_EQ(fuse_bearing(estimate, 0.05, from, -Vec3::UnitX(), 0.01), estimate);
+  const Vec3 near_gate = Vec3(0.3, 0.14, 0).normalized();  // 12.8 cm off: still fused
+  EXPECT_GT((fuse_bearing(estimate, 0.05, from, near_gate, 0.01) - estimate).y(), 0.05);
 }
 
 TEST(ScriptedOperator, WorldWaypointsLandOnTheRobotWhereTheScriptSays) {
