@@ -70,21 +70,30 @@ TEST(CollisionPrefilter, GapIsTheSeparationAlongTheBestAxis) {
   EXPECT_LT(g, centres - 0.04 - 0.045);  // at least each one's smallest half-size inside
 }
 
+// Compiles MJCF text through a temporary file (mj_loadXML reads files); null with `error` set on failure.
+mjModel* load_mjcf_text(const std::string& stem, const char* text, std::string& error) {
+  const std::filesystem::path xml =
+      std::filesystem::temp_directory_path() / ("pcavr_prefilter_" + stem + "_" + std::to_string(::getpid()) + ".xml");
+  std::ofstream(xml) << text;
+  char err[500] = "";
+  mjModel* m = mj_loadXML(xml.string().c_str(), nullptr, err, sizeof err);
+  std::filesystem::remove(xml);
+  error = err;
+  return m;
+}
+
 // A capsule (a dataset's capsule obstacle) and a cylinder (an arm link) on free joints, posed at
 // random near and into each other (seeded): MuJoCo's contacts with the pre-filter on and off are
 // identical, the pre-filter answered many of the capsule-cylinder calls, and whenever its gap is
 // above the slack MuJoCo's own narrow phase finds no contact.
 TEST(CollisionPrefilter, CapsuleCylinderContactsAreIdenticalWithAndWithoutIt) {
-  const std::filesystem::path xml = std::filesystem::temp_directory_path() / ("pcavr_prefilter_capsule_" + std::to_string(::getpid()) + ".xml");
-  std::ofstream(xml) << R"(<mujoco>
+  std::string err;
+  mjModel* m = load_mjcf_text("capsule", R"(<mujoco>
   <worldbody>
     <body name="a"><freejoint/><geom name="capsule" type="capsule" size="0.04 0.05" margin="0.002"/></body>
     <body name="b"><freejoint/><geom name="cylinder" type="cylinder" size="0.03 0.06"/></body>
   </worldbody>
-</mujoco>)";
-  char err[500] = "";
-  mjModel* m = mj_loadXML(xml.string().c_str(), nullptr, err, sizeof err);
-  std::filesystem::remove(xml);
+</mujoco>)", err);
   ASSERT_NE(m, nullptr) << err;
   mjData* d = mj_makeData(m);
   const int capsule = mj_name2id(m, mjOBJ_GEOM, "capsule"), cylinder = mj_name2id(m, mjOBJ_GEOM, "cylinder");
@@ -133,17 +142,14 @@ TEST(CollisionPrefilter, CapsuleCylinderContactsAreIdenticalWithAndWithoutIt) {
 // The gap of a capsule is that of its axis segment grown by the radius: standing apart along x,
 // and end to end along its axis.
 TEST(CollisionPrefilter, CapsuleGapIsItsSegmentGrownByTheRadius) {
-  const std::filesystem::path xml = std::filesystem::temp_directory_path() / ("pcavr_prefilter_gap_" + std::to_string(::getpid()) + ".xml");
-  std::ofstream(xml) << R"(<mujoco>
+  std::string err;
+  mjModel* m = load_mjcf_text("gap", R"(<mujoco>
   <worldbody>
     <geom name="capsule" type="capsule" size="0.04 0.05"/>
     <geom name="beside" type="cylinder" size="0.03 0.06" pos="0.1 0 0"/>
     <geom name="above" type="cylinder" size="0.03 0.06" pos="0 0 0.2"/>
   </worldbody>
-</mujoco>)";
-  char err[500] = "";
-  mjModel* m = mj_loadXML(xml.string().c_str(), nullptr, err, sizeof err);
-  std::filesystem::remove(xml);
+</mujoco>)", err);
   ASSERT_NE(m, nullptr) << err;
   mjData* d = mj_makeData(m);
   mj_forward(m, d);
