@@ -15,11 +15,8 @@
 #include "sim/world.hpp"
 
 namespace pcavr::sensor {
-struct FrameResult;
-}
-
-namespace pcavr::sensor {
 class FramePipeline;
+struct FrameResult;
 }
 
 namespace pcavr::dataset {
