@@ -13,13 +13,13 @@ set:                          # the fit's runs: the study's own Environment I tr
   repetitions: 10
 targets: [target_T1, target_T2, target_T3]
 published_s: [11.29, 21.87, 25.1]
-caution_gain: [4.5, 7.0]      # search bounds around the previous fit (5.52 / 3.17 / 0.0168, found with 3
-depth_sd_scale: [2.5, 4.0]    # repetitions inside [3, 12] x [1.5, 4] x [0.01, 0.03], itself found by a
-width_fraction: [0.013, 0.022] # wider search over [0.5, 20] x [0.5, 3] x [0.003, 0.1]: docs/study.md)
-start:                        # the search's first point: the previous fit
-  caution_gain: 5.52
-  depth_sd_scale: 3.17
-  width_fraction: 0.0168
+caution_gain: [6.0, 8.5]      # search bounds around the previous fit (6.7 / 2.74 / 0.0156, before the operator took
+depth_sd_scale: [2.0, 3.0]    # the route its steering law makes quickest; that fit had itself started from
+width_fraction: [0.010, 0.015] # 5.52 / 3.17 / 0.0168 and wider searches: docs/study.md)
+start:                        # the search's first point: the best of a first search with this model
+  caution_gain: 7.62          # (12 evaluations from 6.7 / 2.74 / 0.012 inside [5.5, 8] x [2.3, 3.5] x
+  depth_sd_scale: 2.34        # [0.009, 0.016]), before its corrections went up before across a
+  width_fraction: 0.0123      # target's side and its last route pass ended nearest the goal
 miss_penalty: 1.0
-evaluations: 12
+evaluations: 10
 write: config/study/operator_fit.yaml

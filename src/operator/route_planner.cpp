@@ -20,8 +20,10 @@ bool segment_clear(const PerceivedSpace& space, const Vec3& a, const Vec3& b, do
 namespace {
 
 // A* over voxels whose clearance is at least `c_req` (start and goal voxels always allowed).
-// Returns voxel centres from start to goal, empty when the goal cannot be reached.
-std::vector<Vec3> astar(const PerceivedSpace& s, const Vec3& start, const Vec3& goal, double c_req, const RoutePlan& plan) {
+// Returns voxel centres from start to goal; when the goal cannot be reached, empty, or with
+// `to_nearest` the route to the reached voxel nearest the goal, then the goal.
+std::vector<Vec3> astar(const PerceivedSpace& s, const Vec3& start, const Vec3& goal, double c_req, const RoutePlan& plan,
+                        bool to_nearest = false) {
   const Eigen::Vector3i n = s.dims();
   const Eigen::Vector3i vs = s.voxel_of(start), vg = s.voxel_of(goal);
   const std::size_t total = static_cast<std::size_t>(n.x()) * static_cast<std::size_t>(n.y()) * static_cast<std::size_t>(n.z());
@@ -33,7 +35,7 @@ std::vector<Vec3> astar(const PerceivedSpace& s, const Vec3& start, const Vec3& 
   auto cost_factor = [&](const Vec3& c, double clearance) {
     const double off = lateral.dot(c - start);
     const double side = 1.0 + plan.side_weight * 0.5 * (1.0 - std::tanh(plan.side * off / 0.03));
-    return side * (1.0 + plan.clearance_cost_m / std::max(clearance, 1e-3));
+    return side * clearance_cost_factor(plan, clearance);
   };
   // The factor depends on the voxel entered only: computed once per voxel (NaN: not yet), not
   // once per neighbour that enters it (up to 26 times; its tanh was a quarter of a dataset run).
@@ -88,9 +90,20 @@ std::vector<Vec3> astar(const PerceivedSpace& s, const Vec3& start, const Vec3& 
           }
         }
   }
-  if (ig != is && parent[static_cast<std::size_t>(ig)] < 0) return {};
+  std::int32_t end = ig;
+  if (ig != is && parent[static_cast<std::size_t>(ig)] < 0) {
+    if (!to_nearest) return {};
+    double best = std::numeric_limits<double>::infinity();
+    for (std::size_t v = 0; v < total; ++v) {
+      if (!std::isfinite(g[v])) continue;
+      const auto id = static_cast<std::int32_t>(v);
+      const double d = (centre(id % nx, (id / nx) % n.y(), id / nxy) - cg).squaredNorm();
+      if (d < best) best = d, end = id;
+    }
+  }
   std::vector<Vec3> path;
-  for (std::int32_t id = ig; id >= 0; id = parent[static_cast<std::size_t>(id)]) {
+  if (end != ig) path.push_back(goal);
+  for (std::int32_t id = end; id >= 0; id = parent[static_cast<std::size_t>(id)]) {
     path.push_back(s.centre_m(id % nx, (id / nx) % n.y(), id / nxy));
     if (id == is) break;
   }
@@ -100,21 +113,41 @@ std::vector<Vec3> astar(const PerceivedSpace& s, const Vec3& start, const Vec3& 
 
 }  // namespace
 
+double clearance_cost_factor(const RoutePlan& plan, double clearance_m) {
+  return 1.0 + plan.clearance_cost_m / std::max(clearance_m - plan.tool_radius_m, std::max(plan.width_floor_m, 1e-6));
+}
+
 std::vector<Vec3> plan_route(const PerceivedSpace& space, const Vec3& start, const Vec3& goal, const RoutePlan& plan) {
   if (space.empty() || segment_clear(space, start, goal, plan.min_clearance_m)) return {start, goal};
   double c = plan.min_clearance_m;
   std::vector<Vec3> cells;
   for (int attempt = 0; attempt < 4 && cells.empty(); ++attempt, c *= 0.5) cells = astar(space, start, goal, c, plan);
-  if (cells.empty()) return {start, goal};
   c *= 2.0;  // the clearance the found route keeps
+  if (cells.empty()) {
+    // A goal beside a surface (the point above a target near the table, in a tight gap) or a
+    // start in a corner has less clearance than any level: keep what the ends allow.
+    const double tried = c, ends = std::min(space.clearance_m(start), space.clearance_m(goal)) - space.voxel_m();
+    c = std::max(plan.floor_clearance_m, ends);
+    if (c < tried) cells = astar(space, start, goal, c, plan, true);
+  }
+  if (cells.empty()) return {start, goal};
   cells.front() = start;
   cells.back() = goal;
-  // Shorten: from each via-point, aim at the farthest cell still reachable in a straight line.
+  std::vector<double> cell_clearance(cells.size());
+  for (std::size_t k = 0; k < cells.size(); ++k) cell_clearance[k] = space.clearance_m(cells[k]);
+  // Shorten: from each via-point, aim at the farthest cell reachable in a straight line that
+  // keeps the clearance of the cells it skips (less half a voxel).
   std::vector<Vec3> route{start};
+  std::vector<double> skipped(cells.size());
   std::size_t i = 0;
   while (i + 1 < cells.size()) {
+    double m = std::numeric_limits<double>::infinity();  // skipped[j]: least clearance of cells i+1 .. j-1
+    for (std::size_t j = i + 1; j < cells.size(); ++j) {
+      skipped[j] = m;
+      m = std::min(m, cell_clearance[j]);
+    }
     std::size_t j = cells.size() - 1;
-    while (j > i + 1 && !segment_clear(space, cells[i], cells[j], c)) --j;
+    while (j > i + 1 && !segment_clear(space, cells[i], cells[j], std::max(c, skipped[j] - 0.5 * space.voxel_m()))) --j;
     route.push_back(cells[j]);
     i = j;
   }

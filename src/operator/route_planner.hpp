@@ -13,14 +13,27 @@
 namespace pcavr::op {
 
 struct RoutePlan {
-  double min_clearance_m = 0.0;  // the clearance the route keeps (tool centre to perceived obstacle)
-  double clearance_cost_m = 0.02;// cost weight: a step costs length x (1 + this / clearance)
+  double min_clearance_m = 0.0;   // the clearance the route keeps (tool centre to perceived obstacle)
+  double floor_clearance_m = 0.0; // the least it accepts at all (the tool must fit): see plan_route
+  // A step costs length x (1 + clearance_cost_m / max(clearance - tool_radius_m, width_floor_m)):
+  // with clearance_cost_m = v_reach b / (2 f) this is the time per metre of a reach at v_reach
+  // slowed by the steering law at the free width beyond the tool (see SimulatedOperator::start).
+  double clearance_cost_m = 0.02;
+  double tool_radius_m = 0.0;
+  double width_floor_m = 1e-3;
   double side = 0.0;             // -1..1: preference for the left (-) or right (+) of the straight line
   double side_weight = 0.1;      // at most this fraction more cost on the other side
 };
 
+// The step cost factor of a voxel at `clearance_m` (without the side preference).
+double clearance_cost_factor(const RoutePlan& plan, double clearance_m);
+
 // Via-points from `start_m` to `goal_m` (both included). When no route keeps the clearance, the
-// clearance is halved (up to three times) and then the straight line is returned.
+// clearance is halved (up to three times), then lowered to what the route's two ends allow (a
+// voxel less than the tighter end's, never below floor_clearance_m), and only when that fails too
+// the straight line is returned. The via-points pull the voxel route straight only where that
+// comes no nearer to what it perceives than the voxels they replace (less half a voxel): the
+// route keeps the corridor its cost chose.
 std::vector<Vec3> plan_route(const PerceivedSpace& space, const Vec3& start_m, const Vec3& goal_m, const RoutePlan& plan);
 
 // Whether the straight segment keeps `clearance_m` everywhere (sampled at half a voxel).

@@ -142,7 +142,21 @@ void SimulatedOperator::start(const OperatorView& v) {
   // The route: around what it perceives, to above the target, then down onto it.
   // It keeps the tool a hand's breadth of the map (a voxel) plus its caution margin off what it sees.
   plan.min_clearance_m = tool_radius_m_ + kPlanVoxel_m + p_.fit.caution_gain * noise_.depth_sd_m;
-  const Vec3 above = target_est_ + Vec3(0, 0, target_points_.empty() ? 0.0 : p_.approach_height_m);
+  // A hand that starts lower than that (but above the target) comes down from its own height.
+  double approach_m = target_points_.empty() ? 0.0 : p_.approach_height_m;
+  if (start.z() > target_est_.z()) approach_m = std::min(approach_m, start.z() - target_est_.z());
+  const Vec3 above = target_est_ + Vec3(0, 0, approach_m);
+  // It takes the route its own speed law makes quickest (the steering law's T = int ds / W(s),
+  // Accot & Zhai 1997): per metre, 1 / v_reach at the mean speed of its Fitts reach plus
+  // b / (2 f max(free, tolerance)) where under doubt it steers at the corridor floor
+  // (advance_route), so the cost weight is v_reach b / (2 f). It never plans closer than its
+  // tool's radius and a millimetre.
+  const double reach_m = (above - start).norm();
+  const double v_reach = reach_m / fitts_time_s(p_.fitts_a_s, p_.fitts_b_s_per_bit, reach_m, tolerance_m_);
+  plan.clearance_cost_m = v_reach * p_.steering_b_s / (2.0 * p_.fit.width_fraction);
+  plan.tool_radius_m = tool_radius_m_;
+  plan.width_floor_m = tolerance_m_;
+  plan.floor_clearance_m = tool_radius_m_ + 0.001;
   route_ = plan_route(space_, start, above, plan);
   if ((above - target_est_).norm() > 1e-9) route_.push_back(target_est_);
   route_end_est_ = target_est_;
@@ -293,8 +307,10 @@ void SimulatedOperator::decide(const OperatorView& view, const Vec3& seen_ree) {
   } else {
     lifting_ = false;
     const Vec3 delta = p_.correction_gain * perceived;
-    if (on_surface && delta.z() > 0.005) {
-      // Below the target's top, resting on something: up first, then across (as onto a step).
+    if ((on_surface || on_target) && delta.z() > 0.005) {
+      // Below the target's top, resting on something (the table, an obstacle, the target's own
+      // side): up first, then across (as onto a step). Straight across, the slave's tool catches
+      // on the edge it rests against while the virtual robot on the screen passes over it.
       const Vec3 up(0, 0, delta.z() + 0.01);
       plan_correction(t, up, tolerance_m_);
       plan_correction(next_decision_s_ - p_.reaction_delay_s, delta - up, tolerance_m_);

@@ -35,9 +35,9 @@ namespace pcavr::op {
 // config/study/calibrate.yaml); the defaults are that fit, config/study/operator_fit.yaml holds
 // the same values (a test holds them equal). The rest of the profile is from the literature.
 struct OperatorFit {
-  double caution_gain = 6.7;      // caution margin = this x the sd of its position relative to the scene
-  double depth_sd_scale = 2.74;   // multiplies the profile's visual depth misjudgement
-  double width_fraction = 0.0156; // narrowest corridor it steers through, as a fraction of the free width it sees
+  double caution_gain = 8.1;      // caution margin = this x the sd of its position relative to the scene
+  double depth_sd_scale = 2.54;   // multiplies the profile's visual depth misjudgement
+  double width_fraction = 0.012;  // narrowest corridor it steers through, as a fraction of the free width it sees
 
   template <class V>
   void visit(V& v) {

@@ -1,0 +1,89 @@
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "core/rng.hpp"
+#include "operator/route_planner.hpp"
+
+namespace pcavr::op {
+namespace {
+
+// Points 3 mm apart on the faces of an axis-aligned box (base frame), all of label 0.
+void add_box(cloud::PointCloud& c, const Vec3& lo, const Vec3& hi) {
+  const double step = 0.003;
+  for (double x = lo.x(); x <= hi.x() + 1e-9; x += step)
+    for (double y = lo.y(); y <= hi.y() + 1e-9; y += step)
+      for (double z = lo.z(); z <= hi.z() + 1e-9; z += step) {
+        const bool face = x - lo.x() < step || hi.x() - x < step || y - lo.y() < step || hi.y() - y < step ||
+                          z - lo.z() < step || hi.z() - z < step;
+        if (face) c.p_m.emplace_back(static_cast<float>(x), static_cast<float>(y), static_cast<float>(z));
+      }
+}
+
+// A table top (z = 0) and a wall standing on it between x = -0.02 and 0.02, 0.15 m high and
+// 0.2 m long in y, seen exactly (no perception noise).
+PerceivedSpace table_and_wall() {
+  cloud::PointCloud c;
+  add_box(c, Vec3(-0.3, -0.3, -0.01), Vec3(0.3, 0.3, 0.0));
+  add_box(c, Vec3(-0.02, -0.1, 0.0), Vec3(0.02, 0.1, 0.15));
+  PerceptionNoise exact;
+  exact.depth_sd_m = exact.lateral_sd_m = 0;
+  Rng rng = make_rng(1, 1);
+  return PerceivedSpace(c, {}, Vec3(-0.25, -0.25, -0.05), Vec3(0.25, 0.25, 0.25), 0.01, exact, rng);
+}
+
+// The least clearance along a polyline (sampled every millimetre).
+double least_clearance(const PerceivedSpace& s, const std::vector<Vec3>& route) {
+  double least = 1e9;
+  for (std::size_t i = 1; i < route.size(); ++i) {
+    const int n = std::max(1, static_cast<int>((route[i] - route[i - 1]).norm() / 0.001));
+    for (int k = 0; k <= n; ++k) least = std::min(least, s.clearance_m(route[i - 1] + (route[i] - route[i - 1]) * (double(k) / n)));
+  }
+  return least;
+}
+
+TEST(RoutePlanner, TheCostFactorIsTheSteeringTimeAtTheFreeWidthBeyondTheTool) {
+  RoutePlan p;
+  p.clearance_cost_m = 0.5;
+  p.tool_radius_m = 0.01;
+  p.width_floor_m = 0.02;
+  EXPECT_DOUBLE_EQ(clearance_cost_factor(p, 0.01 + 0.05), 1.0 + 0.5 / 0.05);
+  EXPECT_DOUBLE_EQ(clearance_cost_factor(p, 0.01 + 0.005), 1.0 + 0.5 / 0.02);  // below the floor width
+}
+
+TEST(RoutePlanner, AGoalBesideASurfaceStillGetsARouteAroundTheObstacle) {
+  const PerceivedSpace s = table_and_wall();
+  // Both ends 2.5 cm above the table, either side of the wall: no level of a 0.4 m clearance
+  // (down to 5 cm) lets the route leave them, and the straight line runs through the wall.
+  const Vec3 start(-0.12, 0.0, 0.025), goal(0.12, 0.0, 0.025);
+  RoutePlan p;
+  p.min_clearance_m = 0.4;
+  p.floor_clearance_m = 0.011;
+  ASSERT_FALSE(segment_clear(s, start, goal, 0.011));
+  const std::vector<Vec3> route = plan_route(s, start, goal, p);
+  ASSERT_GT(route.size(), 2u);
+  EXPECT_EQ(route.front(), start);
+  EXPECT_EQ(route.back(), goal);
+  // It keeps the ends' clearance less a voxel all the way (it goes round or over the wall).
+  EXPECT_GE(least_clearance(s, route), std::min(s.clearance_m(start), s.clearance_m(goal)) - 0.01 - 0.001);
+}
+
+TEST(RoutePlanner, ACostlierClearanceKeepsTheShortenedRouteFartherFromTheWall) {
+  const PerceivedSpace s = table_and_wall();
+  const Vec3 start(-0.12, 0.0, 0.08), goal(0.12, 0.0, 0.08);
+  RoutePlan p;
+  p.min_clearance_m = 0.03;
+  p.clearance_cost_m = 0.0;
+  const std::vector<Vec3> tight = plan_route(s, start, goal, p);
+  p.clearance_cost_m = 1.0;
+  p.tool_radius_m = 0.01;
+  p.width_floor_m = 0.02;
+  const std::vector<Vec3> wide = plan_route(s, start, goal, p);
+  const double c_tight = least_clearance(s, tight), c_wide = least_clearance(s, wide);
+  EXPECT_GE(c_tight, 0.03 - 0.001);              // every route keeps the level it was found at
+  EXPECT_LT(c_tight, 0.03 + 0.01);               // shortened to the level without a cost
+  EXPECT_GT(c_wide, c_tight + 0.01);             // the steering-time cost keeps a wider corridor
+}
+
+}  // namespace
+}  // namespace pcavr::op
