@@ -6,6 +6,8 @@
 #include <cstdint>
 #include <thread>
 
+#include "core/rounding.hpp"
+
 namespace pcavr::sensor {
 namespace {
 
@@ -148,7 +150,16 @@ NoiseCounts apply_kinect_noise(const cloud::DepthImage& clean, const cloud::Intr
   // work evenly (the table fills the lower half of the image, the far walls the upper).
   auto rows = [&](int v0, int step, NoiseCounts& total) {
   NoiseCounts c;  // counted locally: the two threads' counters must not share a cache line
+  // The row's surviving readings, noised in a second pass: its chain of square root, division,
+  // rounding and division is the pixel's longest, and a loop of nothing else overlaps it across
+  // pixels (the first pass's branches kept the processor from it). Same operations, same result.
+  struct Reading {
+    std::uint32_t i, src;  // output pixel, the clean pixel it came from
+    float z, n;            // clean depth there, its normal deviate
+  };
+  std::vector<Reading> row(static_cast<std::size_t>(W));
   for (int v = v0; v < H; v += step) {
+    std::size_t kept = 0;
     FastRng g(mix_seed(seed, static_cast<std::uint64_t>(v)));
     for (int u = 0; u < W; ++u) {
       const Draws d = draw(g, table);  // drawn for every pixel so the stream does not depend on content
@@ -157,8 +168,8 @@ NoiseCounts apply_kinect_noise(const cloud::DepthImage& clean, const cloud::Intr
       if (!(std::isfinite(zc) && zc > 0)) continue;
       ++c.valid_in;
       // Lateral noise: the reading comes from a jittered pixel (nearest neighbour).
-      const int us = std::clamp(u + static_cast<int>(std::nearbyint(lat * d.n[0])), 0, W - 1);
-      const int vs = std::clamp(v + static_cast<int>(std::nearbyint(lat * d.n[1])), 0, H - 1);
+      const int us = std::clamp(u + nearbyint_to_int(lat * d.n[0]), 0, W - 1);
+      const int vs = std::clamp(v + nearbyint_to_int(lat * d.n[1]), 0, H - 1);
       const float z = Z(us, vs);
       if (!(std::isfinite(z) && z > 0)) continue;
       if (!in_range(z)) {
@@ -190,6 +201,10 @@ NoiseCounts apply_kinect_noise(const cloud::DepthImage& clean, const cloud::Intr
           }
         }
       }
+      row[kept++] = {static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(static_cast<std::size_t>(vs) * W + us), z, d.n[2]};
+    }
+    for (std::size_t k = 0; k < kept; ++k) {
+      const double z = row[k].z;
       // Axial noise, then disparity quantisation. sigma_z(z) was measured on quantised Kinect
       // output, so the Gaussian part is sigma_g^2 = sigma_z^2 - step^2/12 and the total matches.
       const double sz = axial_sigma_m(s, z);
@@ -197,19 +212,19 @@ NoiseCounts apply_kinect_noise(const cloud::DepthImage& clean, const cloud::Intr
       if (s.quantise) {
         const double step = disparity_step_m(s, z);
         const double sg = std::sqrt(std::max(sz * sz - step * step / 12.0, 0.0));
-        zn += sg * d.n[2];
-        const double dq = std::round(bf / zn * s.subpixel);
+        zn += sg * row[k].n;
+        const double dq = round_half_away(bf / zn * s.subpixel);
         zn = dq > 0 ? bf * s.subpixel / dq : 0.0;
       } else {
-        zn += sz * d.n[2];
+        zn += sz * row[k].n;
       }
       const float zo = static_cast<float>(zn);
       if (!in_range(zo)) {
         ++c.out_of_range;
         continue;
       }
-      out.z_m[i] = zo;
-      if (source_pixel) (*source_pixel)[i] = static_cast<std::int32_t>(static_cast<std::size_t>(vs) * W + us);
+      out.z_m[row[k].i] = zo;
+      if (source_pixel) (*source_pixel)[row[k].i] = static_cast<std::int32_t>(row[k].src);
       ++c.valid_out;
     }
   }
