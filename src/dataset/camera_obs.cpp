@@ -6,6 +6,7 @@
 #include <optional>
 
 #include "core/json.hpp"
+#include "core/rounding.hpp"
 #include "sensor/frame_pipeline.hpp"
 
 namespace pcavr::dataset {
@@ -93,30 +94,49 @@ void CameraRecorder::before_tick(const sim::World& world, long tick, double dt_s
   const std::size_t N = static_cast<std::size_t>(d_.width) * static_cast<std::size_t>(d_.height);
   d_.time_s.push_back(world.data()->time);
   d_.tick.push_back(tick);
+  // Appended by a resize and indexed stores (capacity is reserved): push_back per pixel checked
+  // the capacity at every element.
+  const auto grow = [N](auto& v) {
+    const std::size_t base = v.size();
+    v.resize(base + N);
+    return v.data() + base;
+  };
   d_.rgb.insert(d_.rgb.end(), r.clean.rgb.rgb.begin(), r.clean.rgb.rgb.end());
+  std::uint16_t* depth = grow(d_.depth_mm);
+  const float* zf = r.filled_depth.z_m.data();
   for (std::size_t i = 0; i < N; ++i) {
-    const double z = r.filled_depth.z_m[i];
-    d_.depth_mm.push_back(z > 0 && std::isfinite(z) ? static_cast<std::uint16_t>(std::min(65535L, std::lround(z * 1000.0))) : 0);
-    if (d_.true_labels) d_.labels.push_back(static_cast<std::int16_t>(r.body_id.id[i]));
+    const double z = zf[i];
+    depth[i] = z > 0 && std::isfinite(z) ? static_cast<std::uint16_t>(std::min(65535L, lround_half_away(z * 1000.0))) : 0;
+  }
+  if (d_.true_labels) {
+    std::int16_t* labels = grow(d_.labels);
+    const std::int32_t* id = r.body_id.id.data();
+    for (std::size_t i = 0; i < N; ++i) labels[i] = static_cast<std::int16_t>(id[i]);
   }
   push_pose(d_.T_base_cam_true, r.T_base_cam_true);
   push_pose(d_.T_base_cam_est, r.T_base_cam_est);
   d_.marker_found.push_back(r.marker_found ? 1 : 0);
   if (d_.cloud) {
     // The depth of each point along the optical axis of the estimated camera pose it was built with.
-    const std::size_t base = d_.cloud_depth_mm.size();
-    d_.cloud_depth_mm.resize(base + N, 0);
+    std::uint16_t* cloud_depth = grow(d_.cloud_depth_mm);
+    std::fill_n(cloud_depth, N, 0);
     const Iso3 T_cam_base = r.T_base_cam_est.inverse();
     for (std::size_t k = 0; k < r.cloud.size(); ++k) {
       const double z = (T_cam_base * r.cloud.p_m[k].cast<double>()).z();
-      d_.cloud_depth_mm[base + r.cloud_pixel[k]] = static_cast<std::uint16_t>(std::clamp(std::lround(z * 1000.0), 0L, 65535L));
+      cloud_depth[r.cloud_pixel[k]] = static_cast<std::uint16_t>(std::clamp(lround_half_away(z * 1000.0), 0L, 65535L));
     }
-    for (std::size_t k = 0; k < r.cloud.size(); ++k) {
+    const std::size_t P = r.cloud.size(), base = d_.cloud_pixel.size();
+    d_.cloud_points_m.resize(3 * (base + P));
+    d_.cloud_labels.resize(base + P);
+    for (std::size_t k = 0; k < P; ++k) {
       const auto& p = r.cloud.p_m[k];
-      d_.cloud_points_m.insert(d_.cloud_points_m.end(), {p.x(), p.y(), p.z()});
-      d_.cloud_labels.push_back(r.cloud.has_labels() ? r.cloud.label[k] : -1);
-      d_.cloud_pixel.push_back(r.cloud_pixel[k]);
+      float* q = &d_.cloud_points_m[3 * (base + k)];
+      q[0] = p.x();
+      q[1] = p.y();
+      q[2] = p.z();
+      d_.cloud_labels[base + k] = r.cloud.has_labels() ? r.cloud.label[k] : -1;
     }
+    d_.cloud_pixel.insert(d_.cloud_pixel.end(), r.cloud_pixel.begin(), r.cloud_pixel.begin() + static_cast<std::ptrdiff_t>(P));
     d_.cloud_offsets.push_back(static_cast<long long>(d_.cloud_pixel.size()));
   }
   ++d_.frames;
