@@ -60,6 +60,7 @@ CameraRecorder::CameraRecorder(const sim::World& world, const std::string& setti
   sensor::PipelineSettings s = sensor::load_pipeline_settings(settings_yaml);
   s.ground_truth = true_labels;  // true labels and a fresh marker registration every frame
   s.seen_free_view = false;      // the constraints' view: not recorded
+  s.truth_checks = false;        // the IoU and self-filter counts: not recorded
   pipeline_ = std::make_unique<sensor::FramePipeline>(*snapshot_, s);
   const auto& K = pipeline_->intrinsics();
   d_.width = K.width;

@@ -287,22 +287,24 @@ void FramePipeline::process(sim::World& world, Rng& rng, FrameResult& out, const
   out.robot_points_true = 0;
   for (std::int32_t b : true_body)
     if (b >= 0 && static_cast<std::size_t>(b) < is_arm.size() && is_arm[b]) ++out.robot_points_true;
-  std::vector<bool> keep_ids, keep_model;
   out.removed_self_ids = out.removed_self_model = 0;
   // The arm's padded geometry: the model self-filter's, and the seen-free view's below.
   const std::vector<cloud::Primitive> arm = arm_primitives(m, d, is_arm, s_.self_filter_margin_m);
-  if (s_.ground_truth || s_.self_filter == "ids") {
+  const bool checks = s_.ground_truth && s_.truth_checks;
+  const bool by_ids = s_.self_filter == "ids", by_model = s_.self_filter == "model";
+  // The filter not applied is counted on a copy, before the applied one filters the cloud itself.
+  if (checks && !by_ids) {
     cloud::PointCloud tmp = out.cloud;
-    out.removed_self_ids = cloud::self_filter_ids(tmp, true_body, is_arm, &keep_ids);
+    out.removed_self_ids = cloud::self_filter_ids(tmp, true_body, is_arm, nullptr);
   }
-  if (s_.ground_truth || s_.self_filter == "model") {
+  if (checks && !by_model) {
     cloud::PointCloud tmp = out.cloud;
-    out.removed_self_model =
-        cloud::self_filter_model(tmp, arm, &keep_model);
+    out.removed_self_model = cloud::self_filter_model(tmp, arm, nullptr);
   }
-  std::vector<bool> keep(out.cloud.size(), true);
-  if (s_.self_filter == "model") keep = keep_model;
-  if (s_.self_filter == "ids") keep = keep_ids;
+  std::vector<bool> keep;
+  if (by_ids) out.removed_self_ids = cloud::self_filter_ids(out.cloud, true_body, is_arm, &keep);
+  else if (by_model) out.removed_self_model = cloud::self_filter_model(out.cloud, arm, &keep);
+  else keep.assign(out.cloud.size(), true);
   out.robot_points_left = 0;
   std::vector<std::int32_t> body_kept;
   std::vector<std::size_t> pix_kept, pix_arm;
@@ -316,7 +318,6 @@ void FramePipeline::process(sim::World& world, Rng& rng, FrameResult& out, const
     body_kept.push_back(b);
     pix_kept.push_back(pix[k]);
   }
-  cloud::keep_points(out.cloud, keep);
   out.cloud_pixel.assign(pix_kept.begin(), pix_kept.end());
   if (s_.seen_free_view)
     out.view = make_view(out.K, out.T_base_cam_est, std::move(raw_range), filt, out.cloud, pix_kept, pix_arm,
@@ -332,7 +333,7 @@ void FramePipeline::process(sim::World& world, Rng& rng, FrameResult& out, const
 
   // Per-object IoU over the final cloud's pixels: true body vs best-overlapping cluster.
   out.objects.clear();
-  if (!s_.ground_truth) return;
+  if (!checks) return;
   for (const std::string& name : objects_) {
     ObjectTruth o;
     o.name = name;

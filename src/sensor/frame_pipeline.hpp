@@ -73,6 +73,10 @@ struct PipelineSettings {
   // Not a file setting: whether the caller uses the frame's seen-free-space view (the closed
   // loop's constraints do; a dataset, which does not record it, saves about 5 ms a frame).
   bool seen_free_view = true;
+  // Not a file setting: with ground_truth, whether the frame is also checked against MuJoCo (the
+  // self-filter not applied counted, per-object IoU). A dataset records the true labels and the
+  // per-frame registration, not the checks.
+  bool truth_checks = true;
 
   template <class V>
   void visit(V& v) {

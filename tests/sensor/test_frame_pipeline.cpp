@@ -67,6 +67,25 @@ TEST_F(Workcell, WithoutGroundTruthTheCloudIsTheSameAndTheChecksAreSkipped) {
   EXPECT_FALSE(with.objects.empty());
 }
 
+TEST_F(Workcell, WithoutTruthChecksTheRecordedOutputsAreTheSameAndOnlyTheChecksAreSkipped) {
+  PipelineSettings s;
+  const FrameResult with = run(s, 5);
+  s.truth_checks = false;
+  const FrameResult without = run(s, 5);
+  EXPECT_EQ(without.cloud.p_m, with.cloud.p_m);
+  EXPECT_EQ(without.cloud.label, with.cloud.label);
+  EXPECT_EQ(without.cloud_pixel, with.cloud_pixel);
+  EXPECT_EQ(without.body_id.id, with.body_id.id);
+  EXPECT_EQ(without.filled_depth.z_m, with.filled_depth.z_m);
+  EXPECT_EQ(without.clean.rgb.rgb, with.clean.rgb.rgb);
+  EXPECT_TRUE(without.T_base_cam_est.isApprox(with.T_base_cam_est, 0.0));
+  EXPECT_EQ(without.removed_self_model, with.removed_self_model);  // the applied filter
+  EXPECT_GT(with.removed_self_ids, 0u);
+  EXPECT_EQ(without.removed_self_ids, 0u);  // the other one's count is a check
+  EXPECT_FALSE(with.objects.empty());
+  EXPECT_TRUE(without.objects.empty());
+}
+
 TEST_F(Workcell, RegistrationWithoutNoiseWithinHalfMillimetre) {
   for (bool refine : {false, true}) {
     PipelineSettings s;
