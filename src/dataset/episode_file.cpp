@@ -29,7 +29,7 @@ std::string temporary_path(const fs::path& path) {
 
 namespace {
 
-void write_camera(H5File& f, const std::string& g, const CameraData& c, int gzip, int cloud_gzip) {
+void write_camera(H5File& f, const std::string& g, const CameraData& c, int gzip, int cloud_gzip, H5Codec codec) {
   const std::size_t F = c.frames, H = static_cast<std::size_t>(c.height), W = static_cast<std::size_t>(c.width);
   f.group(g);
   f.attr(g, "num_frames", static_cast<long long>(F));
@@ -48,14 +48,14 @@ void write_camera(H5File& f, const std::string& g, const CameraData& c, int gzip
   f.attr(g + "/time_s", "unit", std::string("s"));
   f.write(g + "/tick", H5Type::kI64, c.tick.data(), {F});
   f.attr(g + "/tick", "columns", std::string("physics tick of the frame; its state is states[tick / decimation] when tick % decimation == 0"));
-  f.write(g + "/rgb", H5Type::kU8, c.rgb.data(), {F, H, W, 3}, gzip);
+  f.write(g + "/rgb", H5Type::kU8, c.rgb.data(), {F, H, W, 3}, gzip, codec);
   f.attr(g + "/rgb", "unit", std::string("8-bit sRGB"));
-  f.write(g + "/depth_mm", H5Type::kU16, c.depth_mm.data(), {F, H, W}, gzip);
+  f.write(g + "/depth_mm", H5Type::kU16, c.depth_mm.data(), {F, H, W}, gzip, codec);
   f.attr(g + "/depth_mm", "unit", std::string("mm"));
   f.attr(g + "/depth_mm", "columns", std::string("metric depth along the optical axis: the Kinect's noisy depth with small holes "
                                                   "filled, before the pipeline's filters; 0 = no reading"));
   if (c.true_labels) {
-    f.write(g + "/labels", H5Type::kI16, c.labels.data(), {F, H, W}, gzip);
+    f.write(g + "/labels", H5Type::kI16, c.labels.data(), {F, H, W}, gzip, codec);
     f.attr(g + "/labels", "columns", std::string("MuJoCo body id seen at each pixel (-1 none); names in the group's body_names"));
   }
   f.write(g + "/T_base_cam_true", c.T_base_cam_true, {F, 4, 4});
@@ -67,16 +67,16 @@ void write_camera(H5File& f, const std::string& g, const CameraData& c, int gzip
   f.write(g + "/marker_found", H5Type::kI8, c.marker_found.data(), {F});
   if (!c.cloud) return;
   const std::size_t P = c.cloud_pixel.size();
-  f.write(g + "/cloud_points_m", H5Type::kF32, c.cloud_points_m.data(), {P, 3}, cloud_gzip);
+  f.write(g + "/cloud_points_m", H5Type::kF32, c.cloud_points_m.data(), {P, 3}, cloud_gzip, codec);
   f.attr(g + "/cloud_points_m", "frame", std::string("base (registered with T_base_cam_est)"));
   f.attr(g + "/cloud_points_m", "unit", std::string("m"));
-  f.write(g + "/cloud_depth_mm", H5Type::kU16, c.cloud_depth_mm.data(), {F, H, W}, gzip);
+  f.write(g + "/cloud_depth_mm", H5Type::kU16, c.cloud_depth_mm.data(), {F, H, W}, gzip, codec);
   f.attr(g + "/cloud_depth_mm", "unit", std::string("mm"));
   f.attr(g + "/cloud_depth_mm", "columns", std::string("depth along the optical axis of each cloud point at its pixel (the "
                                                         "5x5x5-median-filtered depth the cloud is built from); 0 = no point"));
-  f.write(g + "/cloud_labels", H5Type::kI32, c.cloud_labels.data(), {P}, gzip);
+  f.write(g + "/cloud_labels", H5Type::kI32, c.cloud_labels.data(), {P}, gzip, codec);
   f.attr(g + "/cloud_labels", "columns", std::string("hue segmentation cluster label (0: no object)"));
-  f.write(g + "/cloud_pixel", H5Type::kU32, c.cloud_pixel.data(), {P}, gzip);
+  f.write(g + "/cloud_pixel", H5Type::kU32, c.cloud_pixel.data(), {P}, gzip, codec);
   f.attr(g + "/cloud_pixel", "columns", std::string("v * width + u of each point's pixel"));
   f.write(g + "/cloud_offsets", H5Type::kI64, c.cloud_offsets.data(), {F + 1}, 0);
   f.attr(g + "/cloud_offsets", "columns", std::string("frame f's points are rows cloud_offsets[f] .. cloud_offsets[f+1]-1"));
@@ -142,7 +142,8 @@ void write_body(H5File& f, const DatasetSpec& spec, const EpisodeData& e) {
   Json bodies = Json::array();
   for (const auto& b : e.event_bodies) bodies.push_back(b);
   f.attr(g + "/collision_events", "bodies", bodies.dump(0));
-  if (e.has_camera) write_camera(f, g + "/camera", e.camera, spec.record.camera.gzip, spec.record.camera.cloud_gzip);
+  if (e.has_camera) write_camera(f, g + "/camera", e.camera, spec.record.camera.gzip, spec.record.camera.cloud_gzip,
+                                 spec.record.camera.compression == "lzf" ? H5Codec::kLzf : H5Codec::kGzip);
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include <algorithm>
 
 #include "core/error.hpp"
+#include "dataset/h5_lzf.hpp"
 
 namespace pcavr::dataset {
 
@@ -72,6 +73,7 @@ hid_t string_type() {
 
 H5File H5File::create(const std::string& path) {
   quiet();
+  register_lzf_filter();
   Id fcpl{H5Pcreate(H5P_FILE_CREATE), H5Pclose};
   const hid_t f = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, fcpl, H5P_DEFAULT);
   if (f < 0) wfail(path, "cannot create the file");
@@ -80,6 +82,7 @@ H5File H5File::create(const std::string& path) {
 
 H5File H5File::open_read(const std::string& path) {
   quiet();
+  register_lzf_filter();
   if (H5Fis_hdf5(path.c_str()) <= 0) rfail(path, "not an HDF5 file (or missing)");
   const hid_t f = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
   if (f < 0) rfail(path, "cannot open the HDF5 file");
@@ -109,7 +112,8 @@ void H5File::group(const std::string& name) {
   if (g < 0) wfail(path_, "cannot create group " + name);
 }
 
-void H5File::write(const std::string& name, H5Type type, const void* data, const std::vector<std::size_t>& dims, int gzip) {
+void H5File::write(const std::string& name, H5Type type, const void* data, const std::vector<std::size_t>& dims, int gzip,
+                   H5Codec codec) {
   std::vector<hsize_t> d(dims.begin(), dims.end());
   Id space{H5Screate_simple(static_cast<int>(d.size()), d.data(), nullptr), H5Sclose};
   Id dcpl{no_times_plist(H5P_DATASET_CREATE), H5Pclose};
@@ -124,7 +128,8 @@ void H5File::write(const std::string& name, H5Type type, const void* data, const
     chunk[0] = std::clamp<hsize_t>(static_cast<hsize_t>((256u << 10) / std::max<std::size_t>(1, row * bytes)), 1, d[0]);
     H5Pset_chunk(dcpl, static_cast<int>(chunk.size()), chunk.data());
     H5Pset_shuffle(dcpl);
-    H5Pset_deflate(dcpl, static_cast<unsigned>(gzip));
+    if (codec == H5Codec::kLzf) H5Pset_filter(dcpl, kLzfFilterId, H5Z_FLAG_OPTIONAL, 0, nullptr);
+    else H5Pset_deflate(dcpl, static_cast<unsigned>(gzip));
   }
   Id ds{H5Dcreate2(static_cast<hid_t>(id_), name.c_str(), file_type(type), space, H5P_DEFAULT, dcpl, H5P_DEFAULT), H5Dclose};
   if (ds < 0) wfail(path_, "cannot create dataset " + name);

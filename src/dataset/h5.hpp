@@ -1,7 +1,7 @@
 #pragma once
 // A small HDF5 file wrapper (Debian's libhdf5, C API) so that no other header includes hdf5.h.
 // Objects are created without modification times, so the same content gives the same bytes.
-// Datasets are chunked along the first axis and gzip-compressed (with the shuffle filter).
+// Datasets are chunked along the first axis and gzip- (or LZF-) compressed (with the shuffle filter).
 // Every failure throws RuntimeError (writing) or InputError (reading) naming the file and object.
 #include <cstdint>
 #include <memory>
@@ -11,6 +11,10 @@
 namespace pcavr::dataset {
 
 enum class H5Type { kF64, kF32, kU8, kU16, kU32, kI8, kI16, kI32, kI64 };
+
+// The compression of a chunked dataset (after the shuffle filter): deflate at a level, or h5py's
+// LZF (h5_lzf.hpp; the level only says whether to compress).
+enum class H5Codec { kGzip, kLzf };
 
 class H5File {
  public:
@@ -25,7 +29,8 @@ class H5File {
 
   // Writing. `dims` is the shape (row-major), data holds product(dims) elements of `type`.
   void group(const std::string& name);
-  void write(const std::string& name, H5Type type, const void* data, const std::vector<std::size_t>& dims, int gzip = 4);
+  void write(const std::string& name, H5Type type, const void* data, const std::vector<std::size_t>& dims, int gzip = 4,
+             H5Codec codec = H5Codec::kGzip);
   void write(const std::string& name, const std::vector<double>& data, const std::vector<std::size_t>& dims, int gzip = 4) {
     write(name, H5Type::kF64, data.data(), dims, gzip);
   }

@@ -166,6 +166,9 @@ struct CameraRecordSettings {
   // The cloud's float32 points hold the sensor's noise: gzip shrinks them only 1.45x, at about
   // 30 MB/s (some 35 ms of a 30 Hz frame's 33), so by default they are stored uncompressed.
   int cloud_gzip = 0;
+  // The codec of those levels: gzip, or LZF (h5py reads it; about 4x faster than gzip 1 on the
+  // images, 1.4x their size: 8 ms of a ~50 ms frame, files 7 % larger with the cloud).
+  std::string compression = "gzip";
   template <class V>
   void visit(V& v) {
     using config::Range;
@@ -178,6 +181,8 @@ struct CameraRecordSettings {
     v("tum", tum, "also write each episode's frames in the TUM RGB-D layout of pcavr capture");
     v("gzip", gzip, "gzip level of the camera datasets", Range{0, 9});
     v("cloud_gzip", cloud_gzip, "gzip level of the cloud's float32 points (0: none)", Range{0, 9});
+    v("compression", compression, "codec of the camera datasets: gzip (at gzip, cloud_gzip), or lzf (h5py's filter; where those levels are > 0)",
+      config::Choices{{"gzip", "lzf"}});
   }
 };
 

@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <random>
 #include <fstream>
 #include <sstream>
 
@@ -38,6 +39,33 @@ void write_sample(const fs::path& p) {
   f.attr("data/demo_0", "num_samples", 3LL);
   f.attr("data/demo_0", "rate_hz", 100.5);
   f.attr("data/demo_0/x", "unit", std::string("m"));
+}
+
+// Two frames of 480 x 640 uint16 depth: a smooth one (LZF shrinks it) and one of random
+// values (it does not: the optional filter leaves that chunk as it is).
+std::vector<std::uint16_t> lzf_sample() {
+  std::vector<std::uint16_t> v(2 * 480 * 640);
+  std::mt19937 g(5);
+  for (std::size_t i = 0; i < v.size() / 2; ++i) v[i] = static_cast<std::uint16_t>(800 + (i % 640) / 8);
+  for (std::size_t i = v.size() / 2; i < v.size(); ++i) v[i] = static_cast<std::uint16_t>(g());
+  return v;
+}
+
+TEST(H5File, LzfDatasetsRoundTripShrinkWhatCompressesAndGiveTheSameBytes) {
+  const std::vector<std::uint16_t> v = lzf_sample();
+  const fs::path a = tmp("lzf_a.hdf5"), b = tmp("lzf_b.hdf5");
+  for (const fs::path& p : {a, b}) {
+    H5File f = H5File::create(p.string());
+    f.write("depth_mm", H5Type::kU16, v.data(), {2, 480, 640}, 1, H5Codec::kLzf);
+  }
+  const H5File f = H5File::open_read(a.string());
+  const std::vector<double> back = f.read_f64("depth_mm");
+  ASSERT_EQ(back.size(), v.size());
+  EXPECT_TRUE(std::equal(back.begin(), back.end(), v.begin()));
+  EXPECT_LT(fs::file_size(a), v.size() * sizeof(std::uint16_t) * 3 / 4);  // the smooth frame shrank
+  EXPECT_EQ(bytes(a), bytes(b));
+  fs::remove(a);
+  fs::remove(b);
 }
 
 TEST(H5File, DatasetsAndAttributesRoundTrip) {
