@@ -8,6 +8,10 @@
 
 #include "core/rounding.hpp"
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 namespace pcavr::sensor {
 namespace {
 
@@ -89,6 +93,51 @@ inline Draws draw(FastRng& g, const NormalTable& t) {
   return d;
 }
 
+// Axial noise and disparity quantisation of n readings (clean depth z, normal deviate g), as
+// axial_sigma_m, disparity_step_m and quantise_depth_m compute them, operation for operation:
+// two readings at a time in SSE2 lanes (a lane's division and square root are the scalar ones),
+// the divisions and square root being most of a reading's time.
+void quantised_noisy_depths(const KinectNoiseSettings& s, const float* z, const float* g, float* out, std::size_t n) {
+  const double bf = s.baseline_m * s.focal_px, step_den = s.baseline_m * s.focal_px * s.subpixel, num = bf * s.subpixel;
+  const auto one = [&](std::size_t k) {
+    const double zk = z[k], dz = zk - s.sigma_z0_m;
+    const double sz = s.sigma_a_m + s.sigma_b_per_m * dz * dz, step = zk * zk / step_den;
+    const double zn = zk + std::sqrt(std::max(sz * sz - step * step / 12.0, 0.0)) * g[k];
+    const double dq = round_half_away(bf / zn * s.subpixel);
+    out[k] = static_cast<float>(dq > 0 ? num / dq : 0.0);
+  };
+  std::size_t k = 0;
+#if defined(__SSE2__)
+  const __m128d z0 = _mm_set1_pd(s.sigma_z0_m), a = _mm_set1_pd(s.sigma_a_m), b = _mm_set1_pd(s.sigma_b_per_m);
+  const __m128d den = _mm_set1_pd(step_den), twelve = _mm_set1_pd(12.0), zero = _mm_setzero_pd(), vbf = _mm_set1_pd(bf);
+  const __m128d sub = _mm_set1_pd(s.subpixel), vnum = _mm_set1_pd(num), half = _mm_set1_pd(0.5), mhalf = _mm_set1_pd(-0.5);
+  const __m128d unit = _mm_set1_pd(1.0), sign = _mm_set1_pd(-0.0), limit = _mm_set1_pd(2147483647.0);
+  for (; k + 2 <= n; k += 2) {
+    const __m128d zk = _mm_cvtps_pd(_mm_castsi128_ps(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(z + k))));
+    const __m128d gk = _mm_cvtps_pd(_mm_castsi128_ps(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(g + k))));
+    const __m128d dz = _mm_sub_pd(zk, z0);
+    const __m128d sz = _mm_add_pd(a, _mm_mul_pd(_mm_mul_pd(b, dz), dz));
+    const __m128d step = _mm_div_pd(_mm_mul_pd(zk, zk), den);
+    const __m128d var = _mm_sub_pd(_mm_mul_pd(sz, sz), _mm_div_pd(_mm_mul_pd(step, step), twelve));
+    const __m128d zn = _mm_add_pd(zk, _mm_mul_pd(_mm_sqrt_pd(_mm_max_pd(zero, var)), gk));  // max(0, v): std::max(v, 0.0)
+    const __m128d x = _mm_mul_pd(_mm_div_pd(vbf, zn), sub);
+    if (_mm_movemask_pd(_mm_cmplt_pd(_mm_andnot_pd(sign, x), limit)) != 3) {  // outside int32 (or NaN): scalar
+      one(k);
+      one(k + 1);
+      continue;
+    }
+    // round_half_away in both lanes: truncation, then one up or down at a half, the sign of x kept.
+    const __m128d t = _mm_cvtepi32_pd(_mm_cvttpd_epi32(x)), f = _mm_sub_pd(x, t);
+    const __m128d up = _mm_and_pd(_mm_cmpge_pd(f, half), unit), down = _mm_and_pd(_mm_cmple_pd(f, mhalf), unit);
+    const __m128d r = _mm_add_pd(t, _mm_sub_pd(up, down));
+    const __m128d dq = _mm_or_pd(_mm_andnot_pd(sign, r), _mm_and_pd(sign, x));
+    const __m128d q = _mm_and_pd(_mm_cmpgt_pd(dq, zero), _mm_div_pd(vnum, dq));  // dq > 0 ? num / dq : 0
+    _mm_storel_epi64(reinterpret_cast<__m128i*>(out + k), _mm_castps_si128(_mm_cvtpd_ps(q)));
+  }
+#endif
+  for (; k < n; ++k) one(k);
+}
+
 }  // namespace
 
 double axial_sigma_m(const KinectNoiseSettings& s, double z_m) {
@@ -139,7 +188,6 @@ NoiseCounts apply_kinect_noise(const cloud::DepthImage& clean, const cloud::Intr
   const float edge = static_cast<float>(s.edge_jump_m);
   const double cos_grazing = std::cos(s.grazing_deg * M_PI / 180.0);
   const float lat = static_cast<float>(s.lateral_sigma_px);
-  const double bf = s.baseline_m * s.focal_px;
   auto Z = [&](int u, int v) { return clean.z_m[static_cast<std::size_t>(v) * W + u]; };
   const float cos2_grazing = static_cast<float>(cos_grazing * cos_grazing);
   std::vector<float> ax(static_cast<std::size_t>(W)), by(static_cast<std::size_t>(H));
@@ -153,11 +201,8 @@ NoiseCounts apply_kinect_noise(const cloud::DepthImage& clean, const cloud::Intr
   // The row's surviving readings, noised in a second pass: its chain of square root, division,
   // rounding and division is the pixel's longest, and a loop of nothing else overlaps it across
   // pixels (the first pass's branches kept the processor from it). Same operations, same result.
-  struct Reading {
-    std::uint32_t i, src;  // output pixel, the clean pixel it came from
-    float z, n;            // clean depth there, its normal deviate
-  };
-  std::vector<Reading> row(static_cast<std::size_t>(W));
+  std::vector<std::uint32_t> at(static_cast<std::size_t>(W)), src(static_cast<std::size_t>(W));  // output pixel, its clean pixel
+  std::vector<float> zr(static_cast<std::size_t>(W)), gr(static_cast<std::size_t>(W)), zq(static_cast<std::size_t>(W));  // clean z, deviate, noisy z
   for (int v = v0; v < H; v += step) {
     std::size_t kept = 0;
     FastRng g(mix_seed(seed, static_cast<std::uint64_t>(v)));
@@ -201,30 +246,26 @@ NoiseCounts apply_kinect_noise(const cloud::DepthImage& clean, const cloud::Intr
           }
         }
       }
-      row[kept++] = {static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(static_cast<std::size_t>(vs) * W + us), z, d.n[2]};
+      at[kept] = static_cast<std::uint32_t>(i);
+      src[kept] = static_cast<std::uint32_t>(static_cast<std::size_t>(vs) * W + us);
+      zr[kept] = z;
+      gr[kept++] = d.n[2];
+    }
+    // Axial noise, then disparity quantisation. sigma_z(z) was measured on quantised Kinect
+    // output, so the Gaussian part is sigma_g^2 = sigma_z^2 - step^2/12 and the total matches.
+    if (s.quantise) {
+      quantised_noisy_depths(s, zr.data(), gr.data(), zq.data(), kept);
+    } else {
+      for (std::size_t k = 0; k < kept; ++k) zq[k] = static_cast<float>(zr[k] + axial_sigma_m(s, zr[k]) * gr[k]);
     }
     for (std::size_t k = 0; k < kept; ++k) {
-      const double z = row[k].z;
-      // Axial noise, then disparity quantisation. sigma_z(z) was measured on quantised Kinect
-      // output, so the Gaussian part is sigma_g^2 = sigma_z^2 - step^2/12 and the total matches.
-      const double sz = axial_sigma_m(s, z);
-      double zn = z;
-      if (s.quantise) {
-        const double step = disparity_step_m(s, z);
-        const double sg = std::sqrt(std::max(sz * sz - step * step / 12.0, 0.0));
-        zn += sg * row[k].n;
-        const double dq = round_half_away(bf / zn * s.subpixel);
-        zn = dq > 0 ? bf * s.subpixel / dq : 0.0;
-      } else {
-        zn += sz * row[k].n;
-      }
-      const float zo = static_cast<float>(zn);
+      const float zo = zq[k];
       if (!in_range(zo)) {
         ++c.out_of_range;
         continue;
       }
-      out.z_m[row[k].i] = zo;
-      if (source_pixel) (*source_pixel)[row[k].i] = static_cast<std::int32_t>(row[k].src);
+      out.z_m[at[k]] = zo;
+      if (source_pixel) (*source_pixel)[at[k]] = static_cast<std::int32_t>(src[k]);
       ++c.valid_out;
     }
   }
