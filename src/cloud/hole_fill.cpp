@@ -134,7 +134,7 @@ std::vector<float> inpainted(const DepthImage& d, const cv::Mat& hole_mask, cons
 }  // namespace
 
 HoleFillCounts fill_holes(DepthImage& depth, const HoleFillSettings& s, std::vector<std::uint8_t>* filled,
-                          std::vector<float>* seen_z) {
+                          std::vector<float>* seen_z, bool count_regions) {
   const std::size_t n = static_cast<std::size_t>(std::max(depth.width, 0)) * static_cast<std::size_t>(std::max(depth.height, 0));
   if (depth.width <= 0 || depth.height <= 0 || depth.z_m.size() != n)
     throw InputError("fill_holes: depth image of " + std::to_string(depth.z_m.size()) + " values for " +
@@ -152,7 +152,8 @@ HoleFillCounts fill_holes(DepthImage& depth, const HoleFillSettings& s, std::vec
     counts.hole_px += hole;
   }
   cv::Mat labels;
-  counts.holes = counts.hole_px ? static_cast<std::size_t>(cv::connectedComponents(hole_mask, labels, 4, CV_32S) - 1) : 0;
+  if (count_regions)
+    counts.holes = counts.hole_px ? static_cast<std::size_t>(cv::connectedComponents(hole_mask, labels, 4, CV_32S) - 1) : 0;
   if (s.method == HoleFillMethod::kOff || counts.hole_px == 0) {
     counts.unfilled_px = counts.hole_px;
     return counts;

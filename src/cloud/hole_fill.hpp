@@ -61,8 +61,10 @@ struct HoleFillCounts {
 // or the fill where it continues one surface; for a pixel filled across a depth edge, the
 // nearer side's depth (the fill is the far side, for the cloud: no phantom surface; the camera
 // did not see how far free space reaches along that ray); 0 for a hole left unfilled.
+// `count_regions` false leaves HoleFillCounts::holes 0 (its labelling of the whole image is
+// skipped: a dataset does not record it); the fill and the other counts are the same.
 // InputError when the image's size does not match its width and height.
 HoleFillCounts fill_holes(DepthImage& depth, const HoleFillSettings& s, std::vector<std::uint8_t>* filled = nullptr,
-                          std::vector<float>* seen_z = nullptr);
+                          std::vector<float>* seen_z = nullptr, bool count_regions = true);
 
 }  // namespace pcavr::cloud

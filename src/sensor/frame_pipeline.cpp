@@ -204,7 +204,10 @@ void FramePipeline::process(sim::World& world, Rng& rng, FrameResult& out, const
   // an edge is a point of the surface behind, whose body is unknown (-1).
   t0 = clock::now();
   out.filled_depth = out.depth;
-  out.holes = cloud::fill_holes(out.filled_depth, s_.hole_fill, &out.hole_filled, &out.seen_z);
+  // seen_z is the seen-free view's; the hole regions are counted for the checks.
+  if (!s_.seen_free_view) out.seen_z.clear();
+  out.holes = cloud::fill_holes(out.filled_depth, s_.hole_fill, &out.hole_filled, s_.seen_free_view ? &out.seen_z : nullptr,
+                                s_.truth_checks);
   if (need_ids)
     for (std::size_t i = 0; i < N; ++i)
       if (out.hole_filled[i] && std::abs(out.filled_depth.z_m[i] - out.clean.depth.z_m[i]) <= s_.hole_fill.edge_jump_m)

@@ -74,8 +74,8 @@ struct PipelineSettings {
   // loop's constraints do; a dataset, which does not record it, saves about 5 ms a frame).
   bool seen_free_view = true;
   // Not a file setting: with ground_truth, whether the frame is also checked against MuJoCo (the
-  // self-filter not applied counted, per-object IoU). A dataset records the true labels and the
-  // per-frame registration, not the checks.
+  // self-filter not applied counted, per-object IoU) and its hole regions counted (holes.holes).
+  // A dataset records the true labels and the per-frame registration, not the checks.
   bool truth_checks = true;
 
   template <class V>
@@ -120,7 +120,7 @@ struct FrameResult {
   cloud::DepthImage depth;           // noisy depth (clean with noise off), as the sensor gives it
   cloud::DepthImage filled_depth;    // `depth` with its small holes filled: the cloud is built from it
   std::vector<std::uint8_t> hole_filled;  // per pixel, 1 where filled_depth was filled
-  std::vector<float> seen_z;         // per pixel, depth up to which its ray is seen free (cloud::fill_holes)
+  std::vector<float> seen_z;         // per pixel, depth up to which its ray is seen free (cloud::fill_holes; seen_free_view only)
   cloud::HoleFillCounts holes;       // holes of `depth`, and how many of their pixels were filled
   cloud::LabelImage body_id;         // true body per pixel of `filled_depth` (-1 none)
   cloud::LabelImage labels;          // segmentation label per pixel of the filtered cloud

@@ -80,6 +80,23 @@ int bridge_pixels(const DepthImage& d, const std::vector<std::uint8_t>& filled, 
   return n;
 }
 
+TEST(HoleFill, WithoutCountingRegionsTheFillAndPixelCountsAreTheSame) {
+  DepthImage a = box_scene(0.002f, 4);
+  punch(a, kBoxU1 - 3, kBoxU1 + 3, 20, 24);
+  punch(a, 5, 8, 5, 7);
+  DepthImage b = a;
+  std::vector<std::uint8_t> fa, fb;
+  const HoleFillCounts ca = fill_holes(a, with(HoleFillMethod::kFarSide), &fa);
+  const HoleFillCounts cb = fill_holes(b, with(HoleFillMethod::kFarSide), &fb, nullptr, false);
+  EXPECT_EQ(ca.holes, 2u);
+  EXPECT_EQ(cb.holes, 0u);
+  EXPECT_EQ(cb.hole_px, ca.hole_px);
+  EXPECT_EQ(cb.filled_px, ca.filled_px);
+  EXPECT_EQ(cb.unfilled_px, ca.unfilled_px);
+  EXPECT_EQ(b.z_m, a.z_m);
+  EXPECT_EQ(fb, fa);
+}
+
 TEST(HoleFill, FarSideNeverBridgesADepthEdge) {
   for (unsigned seed = 1; seed <= 20; ++seed) {
     DepthImage d = box_scene(0.004f, seed);  // sigma_z of a Kinect at about 1.7 m
