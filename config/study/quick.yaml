@@ -15,7 +15,7 @@ repetitions: 1
 tasks:
   reach:
     targets: [target_T1, target_T2, target_T3]
-    duration_s: 30
+    duration_s: 60          # the default study's limit: the refitted novice to T1 in II took 32.5 s here
   free:                                            # paper 000 Task I
     duration_s: 15
     waypoints: 12
