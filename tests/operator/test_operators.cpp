@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <functional>
 
+#include "operator/box_cloud.hpp"
 #include "operator/device.hpp"
 #include "operator/motor_laws.hpp"
 #include "operator/scripted_operator.hpp"
@@ -57,20 +58,6 @@ Result run_ideal(const OperatorProfile& prof, std::uint64_t seed, const Vec3& ta
   r.final_ree = map.robot_position_m(ds.p_device_m);
   r.submovements = op.submovements();
   return r;
-}
-
-// Points on the faces of an axis-aligned box (base frame), 3 mm apart.
-void add_box(cloud::PointCloud& c, const Vec3& lo, const Vec3& hi, std::int32_t label) {
-  const double step = 0.003;
-  for (double x = lo.x(); x <= hi.x() + 1e-9; x += step)
-    for (double y = lo.y(); y <= hi.y() + 1e-9; y += step)
-      for (double z = lo.z(); z <= hi.z() + 1e-9; z += step) {
-        const bool face = x - lo.x() < step || hi.x() - x < step || y - lo.y() < step || hi.y() - y < step ||
-                          z - lo.z() < step || hi.z() - z < step;
-        if (!face) continue;
-        c.p_m.emplace_back(static_cast<float>(x), static_cast<float>(y), static_cast<float>(z));
-        c.label.push_back(label);
-      }
 }
 
 // Closest approach of a route to a box (m; 0 inside).

@@ -3,33 +3,31 @@
 #include <algorithm>
 
 #include "core/rng.hpp"
+#include "operator/box_cloud.hpp"
 #include "operator/route_planner.hpp"
 
 namespace pcavr::op {
 namespace {
 
-// Points 3 mm apart on the faces of an axis-aligned box (base frame), all of label 0.
-void add_box(cloud::PointCloud& c, const Vec3& lo, const Vec3& hi) {
-  const double step = 0.003;
-  for (double x = lo.x(); x <= hi.x() + 1e-9; x += step)
-    for (double y = lo.y(); y <= hi.y() + 1e-9; y += step)
-      for (double z = lo.z(); z <= hi.z() + 1e-9; z += step) {
-        const bool face = x - lo.x() < step || hi.x() - x < step || y - lo.y() < step || hi.y() - y < step ||
-                          z - lo.z() < step || hi.z() - z < step;
-        if (face) c.p_m.emplace_back(static_cast<float>(x), static_cast<float>(y), static_cast<float>(z));
-      }
-}
-
 // A table top (z = 0) and a wall standing on it between x = -0.02 and 0.02, 0.15 m high and
 // 0.2 m long in y, seen exactly (no perception noise).
 PerceivedSpace table_and_wall() {
   cloud::PointCloud c;
-  add_box(c, Vec3(-0.3, -0.3, -0.01), Vec3(0.3, 0.3, 0.0));
-  add_box(c, Vec3(-0.02, -0.1, 0.0), Vec3(0.02, 0.1, 0.15));
+  add_box(c, Vec3(-0.3, -0.3, -0.01), Vec3(0.3, 0.3, 0.0), 0);
+  add_box(c, Vec3(-0.02, -0.1, 0.0), Vec3(0.02, 0.1, 0.15), 0);
   PerceptionNoise exact;
   exact.depth_sd_m = exact.lateral_sd_m = 0;
   Rng rng = make_rng(1, 1);
   return PerceivedSpace(c, {}, Vec3(-0.25, -0.25, -0.05), Vec3(0.25, 0.25, 0.25), 0.01, exact, rng);
+}
+
+// A plan whose cost is the steering time beyond a 1 cm tool, at widths of at least 2 cm.
+RoutePlan steering_plan(double clearance_cost_m) {
+  RoutePlan p;
+  p.clearance_cost_m = clearance_cost_m;
+  p.tool_radius_m = 0.01;
+  p.width_floor_m = 0.02;
+  return p;
 }
 
 // The least clearance along a polyline (sampled every millimetre).
@@ -43,10 +41,7 @@ double least_clearance(const PerceivedSpace& s, const std::vector<Vec3>& route) 
 }
 
 TEST(RoutePlanner, TheCostFactorIsTheSteeringTimeAtTheFreeWidthBeyondTheTool) {
-  RoutePlan p;
-  p.clearance_cost_m = 0.5;
-  p.tool_radius_m = 0.01;
-  p.width_floor_m = 0.02;
+  const RoutePlan p = steering_plan(0.5);
   EXPECT_DOUBLE_EQ(clearance_cost_factor(p, 0.01 + 0.05), 1.0 + 0.5 / 0.05);
   EXPECT_DOUBLE_EQ(clearance_cost_factor(p, 0.01 + 0.005), 1.0 + 0.5 / 0.02);  // below the floor width
 }
@@ -71,13 +66,10 @@ TEST(RoutePlanner, AGoalBesideASurfaceStillGetsARouteAroundTheObstacle) {
 TEST(RoutePlanner, ACostlierClearanceKeepsTheShortenedRouteFartherFromTheWall) {
   const PerceivedSpace s = table_and_wall();
   const Vec3 start(-0.12, 0.0, 0.08), goal(0.12, 0.0, 0.08);
-  RoutePlan p;
+  RoutePlan p = steering_plan(0.0);
   p.min_clearance_m = 0.03;
-  p.clearance_cost_m = 0.0;
   const std::vector<Vec3> tight = plan_route(s, start, goal, p);
   p.clearance_cost_m = 1.0;
-  p.tool_radius_m = 0.01;
-  p.width_floor_m = 0.02;
   const std::vector<Vec3> wide = plan_route(s, start, goal, p);
   const double c_tight = least_clearance(s, tight), c_wide = least_clearance(s, wide);
   EXPECT_GE(c_tight, 0.03 - 0.001);              // every route keeps the level it was found at
