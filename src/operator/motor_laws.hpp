@@ -20,6 +20,14 @@ inline double steering_speed_m_per_s(double corridor_width_m, double b_s) {
   return std::max(corridor_width_m, 0.0) / std::max(b_s, 1e-6);
 }
 
+// The corridor a cautious hand steers through (m): the free width it sees on either side of the
+// tool less its caution margin, but never less than `fraction` of that free width or of the
+// target's width (widths are judged relative to each other, Weber's law; the final approach is
+// aimed at the target, Fitts' law), so a tight pass is slow and never stalls.
+inline double steering_corridor_m(double free_m, double margin_m, double fraction, double min_width_m) {
+  return 2.0 * std::max(free_m - margin_m, fraction * std::max(free_m, min_width_m));
+}
+
 // Maximum-likelihood fusion of two independent Gaussian cues (Ernst & Banks 2002, eq. 1-2):
 // the fused sd is sigma_1 sigma_2 / sqrt(sigma_1^2 + sigma_2^2); infinity means "no cue".
 inline double fused_sd(double sd_a, double sd_b) {

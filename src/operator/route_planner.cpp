@@ -1,5 +1,7 @@
 #include "operator/route_planner.hpp"
 
+#include "operator/motor_laws.hpp"
+
 #include <algorithm>
 #include <bit>
 #include <cstdint>
@@ -114,7 +116,9 @@ std::vector<Vec3> astar(const PerceivedSpace& s, const Vec3& start, const Vec3& 
 }  // namespace
 
 double clearance_cost_factor(const RoutePlan& plan, double clearance_m) {
-  return 1.0 + plan.clearance_cost_m / std::max(clearance_m - plan.tool_radius_m, std::max(plan.width_floor_m, 1e-6));
+  const double corridor_m = steering_corridor_m(clearance_m - plan.tool_radius_m, plan.caution_margin_m, plan.width_fraction,
+                                                std::max(plan.width_floor_m, 1e-6));
+  return 1.0 + plan.reach_speed_m_per_s / std::max(steering_speed_m_per_s(corridor_m, plan.steering_b_s), 1e-9);
 }
 
 std::vector<Vec3> plan_route(const PerceivedSpace& space, const Vec3& start, const Vec3& goal, const RoutePlan& plan) {

@@ -5,6 +5,7 @@
 // preference for one side, so that operators do not all pass an obstacle the same way. The
 // route is then shortened to the via-points a person would aim at (straight segments that keep
 // the clearance).
+#include <limits>
 #include <vector>
 
 #include "core/math.hpp"
@@ -15,10 +16,13 @@ namespace pcavr::op {
 struct RoutePlan {
   double min_clearance_m = 0.0;   // the clearance the route keeps (tool centre to perceived obstacle)
   double floor_clearance_m = 0.0; // the least it accepts at all (the tool must fit): see plan_route
-  // A step costs length x (1 + clearance_cost_m / max(clearance - tool_radius_m, width_floor_m)):
-  // with clearance_cost_m = v_reach b / (2 f) this is the time per metre of a reach at v_reach
-  // slowed by the steering law at the free width beyond the tool (see SimulatedOperator::start).
-  double clearance_cost_m = 0.02;
+  // A step costs length x (1 + v_reach / v_steer(clearance)): in units of 1 / v_reach, the time per
+  // metre of a reach at v_reach plus the steering law's at the corridor of steering_corridor_m
+  // (motor_laws.hpp) beyond the tool (see SimulatedOperator::start and advance_route).
+  double reach_speed_m_per_s = 0.2;
+  double steering_b_s = 0.1;
+  double caution_margin_m = std::numeric_limits<double>::infinity();  // none fits: always the floor
+  double width_fraction = 0.1;
   double tool_radius_m = 0.0;
   double width_floor_m = 1e-3;
   double side = 0.0;             // -1..1: preference for the left (-) or right (+) of the straight line

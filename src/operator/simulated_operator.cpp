@@ -114,12 +114,11 @@ void SimulatedOperator::start(const OperatorView& v) {
   tremor_phase_ = phase(rng_);
   tremor_dir_ = gaussian3(rng_, 1.0).normalized();
   std::uniform_real_distribution<double> side(-1.0, 1.0);
-  RoutePlan plan;
-  plan.side = side(rng_);
+  plan_.side = side(rng_);
   std::fill(ree_history_.begin(), ree_history_.end(), v.p_ree_base_m);
 
   // What it perceives of the displayed scene; the target is the yellow cluster when one is shown.
-  const Vec3 start = v.p_ree_base_m;
+  const Vec3& start = start_m_ = v.p_ree_base_m;
   if (v.display_cloud && !v.display_cloud->empty()) {
     const Vec3 lo = start.cwiseMin(v.p_target_base_m) - Vec3(0.25, 0.25, 0.12);
     const Vec3 hi = start.cwiseMax(v.p_target_base_m) + Vec3(0.25, 0.25, 0.20);
@@ -139,32 +138,39 @@ void SimulatedOperator::start(const OperatorView& v) {
   // depth: the primary reach then ends with an error that grows with the distance.
   target_visual_ = target_est_ = v.p_target_base_m + relative_error(v.p_target_base_m - start);
 
-  // The route: around what it perceives, to above the target, then down onto it.
+  reach_start_s_ = v.t_s + p_.reaction_delay_s;  // the reach starts after a reaction time
+}
+
+void SimulatedOperator::plan_reach() {
+  // The route: around what it perceived at the start, to above the target, then down onto it,
+  // planned when the reach starts, a reaction time after the first look: by then it has felt
+  // whatever the device pushes it with at rest, and that sets how sure it is of its position.
   // It keeps the tool a hand's breadth of the map (a voxel) plus its caution margin off what it sees.
-  plan.min_clearance_m = tool_radius_m_ + kPlanVoxel_m + p_.fit.caution_gain * noise_.depth_sd_m;
+  const Vec3& start = start_m_;
+  plan_.min_clearance_m = tool_radius_m_ + kPlanVoxel_m + p_.fit.caution_gain * noise_.depth_sd_m;
   // A hand that starts lower than that (but above the target) comes down from its own height.
   double approach_m = target_points_.empty() ? 0.0 : p_.approach_height_m;
   if (start.z() > target_est_.z()) approach_m = std::min(approach_m, start.z() - target_est_.z());
   const Vec3 above = target_est_ + Vec3(0, 0, approach_m);
   // It takes the route its own speed law makes quickest (the steering law's T = int ds / W(s),
-  // Accot & Zhai 1997): per metre, 1 / v_reach at the mean speed of its Fitts reach plus
-  // b / (2 f max(free, tolerance)) where under doubt it steers at the corridor floor
-  // (advance_route), so the cost weight is v_reach b / (2 f). It never plans closer than its
-  // tool's radius and a millimetre.
+  // Accot & Zhai 1997): per metre, 1 / v_reach at the mean speed of its Fitts reach plus the
+  // time the corridor of advance_route allows at the caution margin it has now. It never plans
+  // closer than its tool's radius and a millimetre.
   const double reach_m = (above - start).norm();
-  const double v_reach = reach_m / fitts_time_s(p_.fitts_a_s, p_.fitts_b_s_per_bit, reach_m, tolerance_m_);
-  plan.clearance_cost_m = v_reach * p_.steering_b_s / (2.0 * p_.fit.width_fraction);
-  plan.tool_radius_m = tool_radius_m_;
-  plan.width_floor_m = tolerance_m_;
-  plan.floor_clearance_m = tool_radius_m_ + 0.001;
-  route_ = plan_route(space_, start, above, plan);
+  plan_.reach_speed_m_per_s = reach_m / fitts_time_s(p_.fitts_a_s, p_.fitts_b_s_per_bit, reach_m, tolerance_m_);
+  plan_.steering_b_s = p_.steering_b_s;
+  plan_.caution_margin_m = p_.fit.caution_gain * sd_position();
+  plan_.width_fraction = p_.fit.width_fraction;
+  plan_.tool_radius_m = tool_radius_m_;
+  plan_.width_floor_m = tolerance_m_;
+  plan_.floor_clearance_m = tool_radius_m_ + 0.001;
+  route_ = plan_route(space_, start, above, plan_);
   if ((above - target_est_).norm() > 1e-9) route_.push_back(target_est_);
   route_end_est_ = target_est_;
   measure_route();
   const double length = route_s_.back();
   route_fitts_s_ = fitts_time_s(p_.fitts_a_s, p_.fitts_b_s_per_bit, length, tolerance_m_);
   route_noise_m_ = gaussian3(rng_, endpoint_sd_m(p_.motor_noise_s, length, route_fitts_s_) / std::sqrt(3.0));
-  reach_start_s_ = v.t_s + p_.reaction_delay_s;  // the reach starts after a reaction time
 }
 
 void SimulatedOperator::measure_route() {
@@ -203,13 +209,8 @@ void SimulatedOperator::advance_route(double t) {
   const Vec3 p = route_point(route_s_now_);
   const bool descending = route_.size() >= 2 && route_s_now_ >= route_s_[route_.size() - 2] && !target_points_.empty();
   const double sd = descending ? sd_target() : sd_position();
-  // However unsure, it still steers through a fixed fraction of the free width it sees (widths
-  // are judged relative to each other, Weber's law), and never through less than that fraction of
-  // the target's tolerance (the final approach is aimed at the target's width, Fitts' law): the
-  // pass is slow where the scene is tight and the route never stalls.
   const double free_m = space_.clearance_m(p) - tool_radius_m_;
-  const double floor_m = p_.fit.width_fraction * std::max(free_m, tolerance_m_);
-  const double corridor = 2.0 * std::max(free_m - p_.fit.caution_gain * sd, floor_m);
+  const double corridor = steering_corridor_m(free_m, p_.fit.caution_gain * sd, p_.fit.width_fraction, tolerance_m_);
   const double v_steer = steering_speed_m_per_s(corridor, p_.steering_b_s);
   const double v_fitts = length * min_jerk_rate(tau_) / route_fitts_s_;
   if (v_fitts > v_steer) dtau *= v_steer / v_fitts;
@@ -331,6 +332,7 @@ OperatorAction SimulatedOperator::act(const OperatorView& view) {
   const Vec3 seen_ree = ree_history_[history_head_];  // the oldest sample: delay ago
 
   if (route_done_s_ < 0) {
+    if (route_.empty() && t >= reach_start_s_) plan_reach();
     retarget_route();
     if (t >= reach_start_s_) advance_route(t);
   } else if (t >= next_decision_s_) {

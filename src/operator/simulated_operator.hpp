@@ -28,6 +28,7 @@
 #include "operator/mapping.hpp"
 #include "operator/operator.hpp"
 #include "operator/perceived_space.hpp"
+#include "operator/route_planner.hpp"
 
 namespace pcavr::op {
 
@@ -144,6 +145,7 @@ class SimulatedOperator : public Operator {
     Vec3 delta_device_m;
   };
   void start(const OperatorView& view);
+  void plan_reach();  // the route, when the reach starts
   void perceive(const OperatorView& view);
   void plan_correction(double t_s, const Vec3& delta_world_m, double width_m);
   Vec3 route_point(double s_m) const;
@@ -169,6 +171,8 @@ class SimulatedOperator : public Operator {
   Vec3 target_visual_ = Vec3::Zero(), target_est_ = Vec3::Zero();
   double tool_radius_m_ = 0.01;
   // The route and how far along it the intended hand is.
+  Vec3 start_m_ = Vec3::Zero();      // where the hand was at the first look (base frame, m)
+  RoutePlan plan_;
   std::vector<Vec3> route_;
   std::vector<double> route_s_;      // arc length at each via-point
   double tau_ = 0, route_fitts_s_ = 1, route_s_now_ = 0;

@@ -163,6 +163,7 @@ RunResult finish_run(const LoopModel& m, LoopState& s, double wall_s) {
   s.task->finish(mt);
   if (const auto* sim_op = dynamic_cast<const op::SimulatedOperator*>(s.master.oper.get())) {
     mt.submovements = sim_op->submovements();
+    mt.primary_reach_s = sim_op->route_done_s();
     mt.hand_effort_Ns = sim_op->hand_effort_Ns();
   }
   r.events = finish_metrics(s.metrics, s.slave.rig->contacts().events(), m.scenario.task.target.body);

@@ -26,6 +26,7 @@ struct RunMetrics {
   double duration_s = 0;            // simulated time run
   double wall_s = 0;
   int submovements = 0;             // simulated operator: corrective submovements planned
+  double primary_reach_s = -1;      // simulated operator: when its primary reach along the planned route ended
   double hand_effort_Ns = 0;        // simulated operator: integral of |hand force|
   double final_distance_m = 0;      // slave tool centre to the goal at the end
   std::size_t cloud_points = 0;

@@ -164,6 +164,8 @@ Json metrics_json(const Scenario& sc, const RunResult& r) {
   j["duration_s"] = m.duration_s;
   j["submovements"] = m.submovements;
   j["hand_effort_Ns"] = m.hand_effort_Ns;
+  if (sc.operator_.kind == OperatorKind::kSimulated)
+    j["primary_reach_s"] = m.primary_reach_s >= 0 ? Json(m.primary_reach_s) : Json();
   j["cloud_points"] = m.cloud_points;
   if (sc.task.kind == TaskKind::kPress) {
     j["contact_onset_s"] = m.contact_onset_s >= 0 ? Json(m.contact_onset_s) : Json();

@@ -121,7 +121,8 @@ std::string run_trial(const StudySpec& study, const Trial& t) {
     << (timed ? format_double(m.time_to_target_s) : "")
     << ',' << m.collisions << ',' << m.link_collisions << ',' << format_double(m.path_length_m) << ','
     << format_double(m.max_force_N) << ',' << format_double(m.hand_effort_Ns) << ',' << m.submovements << ','
-    << format_double(m.final_distance_m) << ',' << format_double(m.duration_s);
+    << format_double(m.final_distance_m) << ',' << format_double(m.duration_s) << ','
+    << (m.primary_reach_s >= 0 ? format_double(m.primary_reach_s) : "");
   return o.str();
 }
 

@@ -62,6 +62,14 @@ double mean_of(const std::vector<double>& x) {
   return m;
 }
 
+// The sample median; NaN for an empty sample.
+double median_of(std::vector<double> x) {
+  if (x.empty()) return kNaN;
+  std::sort(x.begin(), x.end());
+  const std::size_t n = x.size();
+  return n % 2 ? x[n / 2] : 0.5 * (x[n / 2 - 1] + x[n / 2]);
+}
+
 // Reduction in % of `value` against `base` (paper 000 Fig. 17: (I - II) / I).
 double reduction_pct(double base, double value) {
   if (!std::isfinite(base) || !std::isfinite(value) || base <= 0) return kNaN;
@@ -146,7 +154,7 @@ std::vector<TrialRow> parse_trials(const std::string& text, const std::string& w
                     c_reached = col("reached"), c_time = col("time_s"), c_slave = col("slave_time_s"), c_coll = col("collisions"),
                     c_link = col("link_collisions"), c_path = col("path_length_m"), c_force = col("max_force_N"),
                     c_effort = col("hand_effort_Ns"), c_sub = col("submovements"), c_final = col("final_distance_m"),
-                    c_dur = col("duration_s");
+                    c_dur = col("duration_s"), c_primary = col("primary_reach_s");
   std::vector<TrialRow> out;
   for (const auto& r : t.rows) {
     TrialRow x;
@@ -170,6 +178,7 @@ std::vector<TrialRow> parse_trials(const std::string& text, const std::string& w
     x.submovements = number(r[c_sub], where, "submovements");
     x.final_distance_m = number(r[c_final], where, "final_distance_m");
     x.duration_s = number(r[c_dur], where, "duration_s");
+    x.primary_reach_s = number(r[c_primary], where, "primary_reach_s");
     out.push_back(std::move(x));
   }
   return out;
@@ -195,13 +204,17 @@ std::vector<SummaryRow> summarise(const StudySpec& study, const std::vector<Tria
           s.environment = env.name;
           s.target = target;
           s.profile = profile;
-          std::vector<double> time, slave_time, coll, link, path, force, effort, sub;
+          std::vector<double> time, slave_time, coll, link, path, force, effort, sub, primary, corrections;
           for (const auto& t : trials) {
             if (t.task != task || t.environment != env.name || t.target != target) continue;
             if (profile != "all" && t.profile != profile) continue;
             ++s.trials;
             if (t.reached) ++s.reached;
             if (std::isfinite(t.time_s)) time.push_back(t.time_s);
+            if (std::isfinite(t.time_s) && std::isfinite(t.primary_reach_s)) {
+              primary.push_back(t.primary_reach_s);
+              corrections.push_back(t.time_s - t.primary_reach_s);
+            }
             if (std::isfinite(t.slave_time_s)) slave_time.push_back(t.slave_time_s);
             coll.push_back(t.collisions);
             link.push_back(t.link_collisions);
@@ -212,6 +225,9 @@ std::vector<SummaryRow> summarise(const StudySpec& study, const std::vector<Tria
           }
           if (s.trials == 0) continue;  // a profile no operator has
           mean_sd(time, s.time_mean_s, s.time_sd_s);
+          s.time_median_s = median_of(time);
+          s.primary_reach_mean_s = primary.empty() ? kNaN : mean_of(primary);
+          s.corrections_mean_s = corrections.empty() ? kNaN : mean_of(corrections);
           s.slave_time_mean_s = slave_time.empty() ? kNaN : mean_of(slave_time);
           mean_sd(coll, s.collisions_mean, s.collisions_sd);
           s.link_collisions_mean = mean_of(link);
@@ -243,19 +259,77 @@ std::string fit_paragraph(const StudySpec& study) {
          "). Every other environment, and paper 001, is a prediction.\n\n";
 }
 
+// Each simulated cell against paper 000's subjects, with what the trials measure of where the
+// time goes: the primary reach along the planned route and the corrections after it, the median
+// against the mean (a tail of slow trials), and the two profiles.
+void where_the_time_goes(std::ostringstream& o, const StudySpec& study, const std::vector<SummaryRow>& rows) {
+  o << "\n## Where the time goes, and each difference from paper 000 (measured)\n\n"
+       "Over the reached trials: the primary reach ends when the operator has followed its planned route to "
+       "where it believes the target is; the corrections are the rest of the operator's time (look, correct, "
+       "dwell). Paper 000's subjects: Environment I for the baseline, Environment II for every other.\n\n";
+  o << "| target | environment | time (s) | median (s) | primary reach (s) | corrections (s) | submovements |";
+  for (const auto& p : study.operators.profiles) o << " " << p << " (s) |";
+  o << " paper 000 (s) | difference |\n|---|---|---:|---:|---:|---:|---:|";
+  for (std::size_t i = 0; i < study.operators.profiles.size(); ++i) o << "---:|";
+  o << "---:|---:|\n";
+  std::ostringstream why;
+  for (const auto& pub : kPublished)
+    for (const auto& e : study.environments) {
+      const SummaryRow* r = find(rows, TaskKind::kReach, e.name, pub.target, "all");
+      if (!r) continue;
+      const bool base = e.name == study.baseline;
+      const double paper = base ? pub.p000_without_s : pub.p000_with_s;
+      const double diff_pct = 100.0 * (r->time_mean_s - paper) / paper;
+      o << "| " << pub.target << " | " << e.name << " | " << fixed(r->time_mean_s, 2) << " | " << fixed(r->time_median_s, 2) << " | "
+        << fixed(r->primary_reach_mean_s, 2) << " | " << fixed(r->corrections_mean_s, 2) << " | " << fixed(r->submovements_mean, 1) << " |";
+      for (const auto& p : study.operators.profiles) {
+        const SummaryRow* q = find(rows, TaskKind::kReach, e.name, pub.target, p);
+        o << " " << (q ? fixed(q->time_mean_s, 2) : "–") << " |";
+      }
+      o << " " << fixed(paper, 2) << " | " << (diff_pct >= 0 ? "+" : "") << fixed(diff_pct, 0) << " % |\n";
+      if (!std::isfinite(r->time_mean_s)) continue;
+      why << "- " << pub.target << ", " << e.name << (base ? " (fitted)" : " (predicted)") << ": " << fixed(r->time_mean_s, 2)
+          << " s against " << fixed(paper, 2) << " s. ";
+      if (std::isfinite(r->primary_reach_mean_s)) {
+        if (r->corrections_mean_s < 0)
+          why << "The virtual robot is at the target " << fixed(-r->corrections_mean_s, 2)
+              << " s before the operator ends its primary reach (at " << fixed(r->primary_reach_mean_s, 2)
+              << " s): the constraints draw it in while the hand still follows its route, so the time is the reach's. ";
+        else
+          why << (r->corrections_mean_s > r->primary_reach_mean_s ? "Most of it comes after the primary reach ("
+                                                                   : "Most of it is the primary reach (")
+              << fixed(r->primary_reach_mean_s, 2) << " s, then " << fixed(r->corrections_mean_s, 2) << " s of corrections). ";
+      }
+      if (!base) {
+        // Within a tenth of the subjects' mean counts as at it: the papers give means only.
+        if (r->time_mean_s <= paper)
+          why << "Faster than the subjects; the median trial takes " << fixed(r->time_median_s, 2) << " s.";
+        else if (r->time_median_s <= 1.1 * paper)
+          why << "The median trial (" << fixed(r->time_median_s, 2)
+              << " s) is at the subjects' mean (within 10 %): the difference is a tail of slow trials.";
+        else
+          why << "Even the median trial (" << fixed(r->time_median_s, 2) << " s) is "
+              << fixed(100.0 * (r->time_median_s - paper) / paper, 0) << " % slower than the subjects' mean.";
+      }
+      why << "\n";
+    }
+  o << "\n" << why.str();
+}
+
 }  // namespace
 
 std::string summary_csv(const std::vector<SummaryRow>& rows) {
   std::string o =
       "task,environment,target,profile,trials,reached,time_mean_s,time_sd_s,slave_time_mean_s,collisions_mean,collisions_sd,"
       "link_collisions_mean,path_length_mean_m,max_force_mean_N,hand_effort_mean_Ns,submovements_mean,"
-      "time_reduction_pct,collisions_reduction_pct\n";
+      "time_reduction_pct,collisions_reduction_pct,time_median_s,primary_reach_mean_s,corrections_mean_s\n";
   for (const auto& r : rows) {
     o += std::string(config::name_of(r.task)) + "," + r.environment + "," + r.target + "," + r.profile + "," + std::to_string(r.trials) + "," +
          std::to_string(r.reached) + "," + cell(r.time_mean_s) + "," + cell(r.time_sd_s) + "," + cell(r.slave_time_mean_s) + "," +
          cell(r.collisions_mean) + "," + cell(r.collisions_sd) + "," + cell(r.link_collisions_mean) + "," + cell(r.path_length_mean_m) + "," +
          cell(r.max_force_mean_N) + "," + cell(r.hand_effort_mean_Ns) + "," + cell(r.submovements_mean) + "," +
-         cell(r.time_reduction_pct) + "," + cell(r.collisions_reduction_pct) + "\n";
+         cell(r.time_reduction_pct) + "," + cell(r.collisions_reduction_pct) + "," + cell(r.time_median_s) + "," +
+         cell(r.primary_reach_mean_s) + "," + cell(r.corrections_mean_s) + "\n";
   }
   return o;
 }
@@ -336,6 +410,7 @@ std::string summary_md(const StudySpec& study, const std::vector<SummaryRow>& ro
       o << " " << e.name << " " << fixed(mean_of(c), 2) << ";";
     }
     o << " (mean over targets).\n";
+    where_the_time_goes(o, study, rows);
   }
   return o.str();
 }

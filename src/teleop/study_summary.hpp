@@ -42,6 +42,7 @@ struct TrialRow {
   double submovements = 0;
   double final_distance_m = 0;
   double duration_s = 0;
+  double primary_reach_s = 0;  // when the simulated operator's primary reach ended; NaN for other operators
 };
 std::vector<TrialRow> parse_trials(const std::string& trials_csv_text, const std::string& where);
 
@@ -50,6 +51,10 @@ struct SummaryRow {
   std::string environment, target, profile;
   int trials = 0, reached = 0;
   double time_mean_s = 0, time_sd_s = 0;  // operator's time; NaN when no trial reached
+  double time_median_s = 0;
+  // Where the operator's time goes, over the reached trials of a simulated operator: the primary
+  // reach along its planned route, then the corrections after it (time - primary reach).
+  double primary_reach_mean_s = 0, corrections_mean_s = 0;
   double slave_time_mean_s = 0;            // the slave's arrival
   double collisions_mean = 0, collisions_sd = 0;
   double link_collisions_mean = 0;

@@ -9,7 +9,7 @@ namespace pcavr::teleop {
 
 std::string trials_csv_header() {
   return "trial_id,task,environment,target,operator,profile,repetition,seed,reached,time_s,slave_time_s,collisions,link_collisions,"
-         "path_length_m,max_force_N,hand_effort_Ns,submovements,final_distance_m,duration_s";
+         "path_length_m,max_force_N,hand_effort_Ns,submovements,final_distance_m,duration_s,primary_reach_s";
 }
 
 std::filesystem::path trial_path(const std::filesystem::path& dir, const Trial& t) { return dir / "trials" / (t.id + ".csv"); }

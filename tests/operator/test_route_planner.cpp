@@ -4,6 +4,7 @@
 
 #include "core/rng.hpp"
 #include "operator/box_cloud.hpp"
+#include "operator/motor_laws.hpp"
 #include "operator/route_planner.hpp"
 
 namespace pcavr::op {
@@ -21,10 +22,13 @@ PerceivedSpace table_and_wall() {
   return PerceivedSpace(c, {}, Vec3(-0.25, -0.25, -0.05), Vec3(0.25, 0.25, 0.25), 0.01, exact, rng);
 }
 
-// A plan whose cost is the steering time beyond a 1 cm tool, at widths of at least 2 cm.
+// A plan whose cost is the steering time beyond a 1 cm tool, at widths of at least 2 cm, with no
+// caution margin it could steer outside of: per metre 1 + clearance_cost_m / max(free, 2 cm).
 RoutePlan steering_plan(double clearance_cost_m) {
   RoutePlan p;
-  p.clearance_cost_m = clearance_cost_m;
+  p.reach_speed_m_per_s = clearance_cost_m;
+  p.steering_b_s = 1.0;
+  p.width_fraction = 0.5;
   p.tool_radius_m = 0.01;
   p.width_floor_m = 0.02;
   return p;
@@ -44,6 +48,21 @@ TEST(RoutePlanner, TheCostFactorIsTheSteeringTimeAtTheFreeWidthBeyondTheTool) {
   const RoutePlan p = steering_plan(0.5);
   EXPECT_DOUBLE_EQ(clearance_cost_factor(p, 0.01 + 0.05), 1.0 + 0.5 / 0.05);
   EXPECT_DOUBLE_EQ(clearance_cost_factor(p, 0.01 + 0.005), 1.0 + 0.5 / 0.02);  // below the floor width
+}
+
+TEST(RoutePlanner, BeyondItsCautionMarginTheCostIsTheSteeringTimeOfTheWholeWidthLeft) {
+  // v_reach 0.5 m/s, b 0.1 s, a tenth of the free width at least, a 2 cm margin.
+  RoutePlan p = steering_plan(0.5);
+  p.steering_b_s = 0.1;
+  p.width_fraction = 0.1;
+  p.caution_margin_m = 0.02;
+  // 5 cm free: it steers through 2 x (5 - 2) cm at 0.6 m/s.
+  EXPECT_NEAR(clearance_cost_factor(p, 0.01 + 0.05), 1.0 + 0.5 / 0.6, 1e-12);
+  // 1.5 cm free, inside the margin: the floor, a tenth of the 2 cm target width on either side.
+  EXPECT_NEAR(clearance_cost_factor(p, 0.01 + 0.015), 1.0 + 0.5 / 0.04, 1e-12);
+  // The same as the corridor the operator steers through (advance_route uses the same law).
+  EXPECT_NEAR(clearance_cost_factor(p, 0.01 + 0.05),
+              1.0 + 0.5 / steering_speed_m_per_s(steering_corridor_m(0.05, 0.02, 0.1, 0.02), 0.1), 1e-12);
 }
 
 TEST(RoutePlanner, AGoalBesideASurfaceStillGetsARouteAroundTheObstacle) {
@@ -69,7 +88,7 @@ TEST(RoutePlanner, ACostlierClearanceKeepsTheShortenedRouteFartherFromTheWall) {
   RoutePlan p = steering_plan(0.0);
   p.min_clearance_m = 0.03;
   const std::vector<Vec3> tight = plan_route(s, start, goal, p);
-  p.clearance_cost_m = 1.0;
+  p.reach_speed_m_per_s = 1.0;
   const std::vector<Vec3> wide = plan_route(s, start, goal, p);
   const double c_tight = least_clearance(s, tight), c_wide = least_clearance(s, wide);
   EXPECT_GE(c_tight, 0.03 - 0.001);              // every route keeps the level it was found at
