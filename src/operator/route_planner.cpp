@@ -7,6 +7,8 @@
 #include <limits>
 #include <queue>
 
+#include "operator/voxel_flood.hpp"
+
 namespace pcavr::op {
 
 bool segment_clear(const PerceivedSpace& space, const Vec3& a, const Vec3& b, double clearance_m) {
@@ -119,10 +121,14 @@ double clearance_cost_factor(const RoutePlan& plan, double clearance_m) {
 
 std::vector<Vec3> plan_route(const PerceivedSpace& space, const Vec3& start, const Vec3& goal, const RoutePlan& plan) {
   if (space.empty() || segment_clear(space, start, goal, plan.min_clearance_m)) return {start, goal};
-  double c = plan.min_clearance_m;
+  // The clearance levels tried, halved up to three times: A* runs at the first one that reaches
+  // the goal (a flood tells which; an A* that fails costs as much as one that succeeds).
+  std::vector<double> levels{plan.min_clearance_m};
+  for (int attempt = 1; attempt < 4; ++attempt) levels.push_back(levels.back() * 0.5);
+  const int level = first_reachable_level(space, space.voxel_of(start), space.voxel_of(goal), levels);
+  double c = levels[level >= 0 ? static_cast<std::size_t>(level) : levels.size() - 1];  // the clearance the route keeps
   std::vector<Vec3> cells;
-  for (int attempt = 0; attempt < 4 && cells.empty(); ++attempt, c *= 0.5) cells = astar(space, start, goal, c, plan);
-  c *= 2.0;  // the clearance the found route keeps
+  if (level >= 0) cells = astar(space, start, goal, c, plan);
   if (cells.empty()) {
     // A goal beside a surface (the point above a target near the table, in a tight gap) or a
     // start in a corner has less clearance than any level: keep what the ends allow.
