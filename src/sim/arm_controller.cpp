@@ -27,7 +27,7 @@ JointLimits joint_limits(const World& world, const std::vector<double>& urdf_vel
 }
 
 ArmController::ArmController(const World& world, const ArmControllerSettings& settings, JointLimits limits)
-    : s_(settings), limits_(std::move(limits)), m_(world.model()), arm_(world.arm()) {
+    : s_(settings), limits_(std::move(limits)), m_(world.model()), arm_(world.arm()), chain_(arm_chain_view(m_, arm_)) {
   if (s_.posture_rad.size() != static_cast<std::size_t>(kArmDof))
     throw InputError("controller posture_rad: expected 7 joint angles, got " + std::to_string(s_.posture_rad.size()));
   ref_ = world.make_data();
@@ -55,8 +55,9 @@ void ArmController::reset(const World& world) {
 
 void ArmController::reference_kinematics() {
   for (int i = 0; i < kArmDof; ++i) ref_->qpos[arm_.qpos_adr[i]] = q_ref_[i];
-  mj_kinematics(m_, ref_);
-  mj_comPos(m_, ref_);
+  const mjModel* km = chain_ ? &*chain_ : m_;  // the same numbers either way, fewer bodies on the chain
+  mj_kinematics(km, ref_);
+  mj_comPos(km, ref_);
 }
 
 Vec3 ArmController::reference_tcp_m() const {

@@ -12,6 +12,7 @@
 
 #include "core/config.hpp"
 #include "core/math.hpp"
+#include "sim/arm_chain_view.hpp"
 #include "sim/world.hpp"
 
 namespace pcavr::sim {
@@ -97,6 +98,7 @@ class ArmController {
   JointLimits limits_;
   const mjModel* m_;
   ArmIndex arm_;
+  std::optional<mjModel> chain_;  // the reference's kinematics on the arm's chain only (arm_chain_view.hpp)
   mjData* ref_ = nullptr;  // scratch data for the reference's kinematics and Jacobian
   std::shared_ptr<DataPool> pool_;  // where ref_ came from (World::make_data)
   VecX q_ref_, qd_ref_;
