@@ -5,6 +5,7 @@
 #include <algorithm>
 
 #include "core/error.hpp"
+#include "dataset/h5_deflate.hpp"
 #include "dataset/h5_lzf.hpp"
 
 namespace pcavr::dataset {
@@ -69,6 +70,30 @@ hid_t string_type() {
   return t;
 }
 
+// Level 1: every chunk shuffled and deflated here (ISA-L, h5_deflate.hpp) and written as HDF5's
+// pipeline would have stored it. A last, partial chunk is padded with the fill value 0, as HDF5 does.
+void write_chunks(hid_t ds, const std::string& path, const std::string& name, const std::uint8_t* data, const std::vector<hsize_t>& dims,
+                          const std::vector<hsize_t>& chunk, std::size_t element_bytes) {
+  std::size_t row_bytes = element_bytes;
+  for (std::size_t i = 1; i < dims.size(); ++i) row_bytes *= dims[i];
+  const std::size_t chunk_bytes = row_bytes * chunk[0];
+  std::vector<std::uint8_t> padded, shuffled, out;
+  std::vector<hsize_t> offset(dims.size(), 0);
+  for (hsize_t r0 = 0; r0 < dims[0]; r0 += chunk[0]) {
+    const std::size_t rows = static_cast<std::size_t>(std::min<hsize_t>(chunk[0], dims[0] - r0));
+    const std::uint8_t* in = data + r0 * row_bytes;
+    if (rows < chunk[0]) {
+      padded.assign(chunk_bytes, 0);
+      std::copy_n(in, rows * row_bytes, padded.data());
+      in = padded.data();
+    }
+    const unsigned mask = shuffle_deflate_chunk(in, chunk_bytes, element_bytes, 1, shuffled, out);
+    offset[0] = r0;
+    if (H5Dwrite_chunk(ds, H5P_DEFAULT, mask, offset.data(), out.size(), out.data()) < 0)
+      wfail(path, "cannot write a chunk of dataset " + name);
+  }
+}
+
 }  // namespace
 
 H5File H5File::create(const std::string& path) {
@@ -119,9 +144,9 @@ void H5File::write(const std::string& name, H5Type type, const void* data, const
   Id dcpl{no_times_plist(H5P_DATASET_CREATE), H5Pclose};
   std::size_t total = 1;
   for (auto x : dims) total *= x;
+  std::vector<hsize_t> chunk(d);
   if (total > 0 && gzip > 0) {
     // Chunks of whole rows (frames), about 256 KiB at most.
-    std::vector<hsize_t> chunk(d);
     std::size_t row = 1;
     for (std::size_t i = 1; i < d.size(); ++i) row *= d[i];
     const std::size_t bytes = H5Tget_size(native(type));
@@ -133,6 +158,10 @@ void H5File::write(const std::string& name, H5Type type, const void* data, const
   }
   Id ds{H5Dcreate2(static_cast<hid_t>(id_), name.c_str(), file_type(type), space, H5P_DEFAULT, dcpl, H5P_DEFAULT), H5Dclose};
   if (ds < 0) wfail(path_, "cannot create dataset " + name);
+  if (total > 0 && gzip == 1 && codec == H5Codec::kGzip) {
+    write_chunks(ds, path_, name, static_cast<const std::uint8_t*>(data), d, chunk, H5Tget_size(native(type)));
+    return;
+  }
   if (total > 0 && H5Dwrite(ds, native(type), H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0) wfail(path_, "cannot write dataset " + name);
 }
 

@@ -9,6 +9,7 @@
 #include "cloud/marker_registration.hpp"
 #include "cloud/organized_cloud.hpp"
 #include "sensor/kinect_noise.hpp"
+#include "sensor/frame_pipeline.hpp"
 #include "sensor/ground_truth.hpp"
 #include "sensor/renderer.hpp"
 #include "sim/world.hpp"
@@ -113,6 +114,35 @@ void BM_RegistrationTransform(benchmark::State& st) {
   }
 }
 
+// The two llvmpipe renders with the process's CPU time (llvmpipe rasterises on its own threads).
+void BM_RenderRgbd(benchmark::State& st) {
+  Fixture& f = fx();
+  for (auto _ : st) f.renderer->render(f.world.model(), f.world.data(), f.frame);
+}
+
+void BM_RenderSegmentation(benchmark::State& st) {
+  Fixture& f = fx();
+  cloud::LabelImage geom_id;
+  for (auto _ : st) f.renderer->render_segmentation(f.world.model(), f.world.data(), geom_id);
+}
+
+// A whole FramePipeline frame as a dataset records it (Arg 1: true labels, the segmentation
+// render and the marker registration every frame) and as the live loop runs it (Arg 0: no
+// truth, the camera registered once, the seen-free view), process CPU time.
+void BM_PipelineFrame(benchmark::State& st) {
+  Fixture& f = fx();
+  PipelineSettings s = load_pipeline_settings("config/sensor/kinect_v1.yaml");
+  const bool dataset = st.range(0) == 1;
+  s.ground_truth = dataset;
+  s.seen_free_view = !dataset;
+  s.truth_checks = false;
+  FramePipeline pipeline(f.world, s);
+  FrameResult out;
+  Rng rng = make_rng(7);
+  for (auto _ : st) pipeline.process(f.world, rng, out);
+  st.counters["points"] = static_cast<double>(out.cloud.size());
+}
+
 void BM_MarkerDetection(benchmark::State& st) {  // not per frame for a fixed camera; for reference
   Fixture& f = fx();
   for (auto _ : st) benchmark::DoNotOptimize(cloud::detect_marker(f.frame.rgb, f.renderer->intrinsics(), {}));
@@ -127,6 +157,9 @@ BENCHMARK(BM_PassThrough)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Median5x5x5)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_RegistrationTransform)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_MarkerDetection)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_RenderRgbd)->MeasureProcessCPUTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_RenderSegmentation)->MeasureProcessCPUTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PipelineFrame)->Arg(1)->Arg(0)->MeasureProcessCPUTime()->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace pcavr::sensor
