@@ -4,6 +4,7 @@
 #include <zlib.h>
 
 #include <algorithm>
+#include <cstring>
 
 namespace pcavr::dataset {
 
@@ -44,9 +45,28 @@ void shuffle_bytes(const std::uint8_t* in, std::size_t bytes, std::size_t elemen
     std::copy_n(in, bytes, out);
     return;
   }
-  for (std::size_t j = 0; j < element_bytes; ++j) {
-    std::uint8_t* o = out + j * n;
-    for (std::size_t i = 0; i < n; ++i) o[i] = in[i * element_bytes + j];
+  // The camera's 2- and 4-byte elements as whole words (loops the compiler vectorises); any other size bytewise.
+  if (element_bytes == 2) {
+    for (std::size_t i = 0; i < n; ++i) {
+      std::uint16_t w;
+      std::memcpy(&w, in + 2 * i, 2);
+      out[i] = static_cast<std::uint8_t>(w);
+      out[n + i] = static_cast<std::uint8_t>(w >> 8);
+    }
+  } else if (element_bytes == 4) {
+    for (std::size_t i = 0; i < n; ++i) {
+      std::uint32_t w;
+      std::memcpy(&w, in + 4 * i, 4);
+      out[i] = static_cast<std::uint8_t>(w);
+      out[n + i] = static_cast<std::uint8_t>(w >> 8);
+      out[2 * n + i] = static_cast<std::uint8_t>(w >> 16);
+      out[3 * n + i] = static_cast<std::uint8_t>(w >> 24);
+    }
+  } else {
+    for (std::size_t j = 0; j < element_bytes; ++j) {
+      std::uint8_t* o = out + j * n;
+      for (std::size_t i = 0; i < n; ++i) o[i] = in[i * element_bytes + j];
+    }
   }
   std::copy(in + n * element_bytes, in + bytes, out + n * element_bytes);
 }

@@ -88,6 +88,18 @@ TEST(ShuffleBytes, IsHdf5sByteTransposeWithTheRemainderLast) {
   EXPECT_EQ(out, (std::vector<std::uint8_t>{0, 4, 1, 5, 2, 6, 3, 7, 8, 9, 10}));
   shuffle_bytes(in.data(), in.size(), 1, out.data());
   EXPECT_EQ(out, in);
+  // Every element size against the definition (the 2- and 4-byte paths are word loops).
+  std::vector<std::uint8_t> big(1003);
+  for (std::size_t i = 0; i < big.size(); ++i) big[i] = static_cast<std::uint8_t>(i * 37 + i / 7);
+  for (std::size_t es : {2u, 3u, 4u, 8u}) {
+    std::vector<std::uint8_t> got(big.size()), want(big.size());
+    const std::size_t n = big.size() / es;
+    for (std::size_t j = 0; j < es; ++j)
+      for (std::size_t i = 0; i < n; ++i) want[j * n + i] = big[i * es + j];
+    std::copy(big.begin() + static_cast<std::ptrdiff_t>(n * es), big.end(), want.begin() + static_cast<std::ptrdiff_t>(n * es));
+    shuffle_bytes(big.data(), big.size(), es, got.data());
+    EXPECT_EQ(got, want) << es;
+  }
 }
 
 TEST(H5File, GzipDatasetsRoundTripAtLevel1AndAtZlibsLevels) {
