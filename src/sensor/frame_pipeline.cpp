@@ -90,18 +90,24 @@ cloud::DepthView make_view(const cloud::Intrinsics& K, const Iso3& T_base_cam, s
     v.in_cloud[i] = 1;
   }
   for (std::size_t i : pix_arm) v.range_m[i] = cloud::DepthView::kUnconstrained;
-  const auto ray = [&](std::size_t i) {
-    const int u = static_cast<int>(i % static_cast<std::size_t>(K.width)), row = static_cast<int>(i / static_cast<std::size_t>(K.width));
-    return Eigen::Vector3d((u - K.cx_px) / K.fx_px, (row - K.cy_px) / K.fy_px, 1.0);
-  };
+  // Pixel (u, row)'s ray (a_u, b_row, 1), its two coordinates from per-column and per-row tables
+  // (the same doubles as computed per pixel, without a division of the index per pixel).
+  const std::size_t W = static_cast<std::size_t>(K.width);
+  std::vector<double> ray_a(W), ray_b(static_cast<std::size_t>(K.height));
+  for (int u = 0; u < K.width; ++u) ray_a[static_cast<std::size_t>(u)] = (u - K.cx_px) / K.fx_px;
+  for (int row = 0; row < K.height; ++row) ray_b[static_cast<std::size_t>(row)] = (row - K.cy_px) / K.fy_px;
+  const auto ray = [&](std::size_t i) { return Eigen::Vector3d(ray_a[i % W], ray_b[i / W], 1.0); };
   // Readings the filters removed (the arm's links above the workspace box, flying pixels at its
   // outline) that lie on the arm impose nothing either.
   cloud::PointCloud removed;
   std::vector<std::size_t> removed_pix;
-  for (std::size_t i = 0; i < v.range_m.size(); ++i) {
-    if (v.in_cloud[i] || !(v.range_m[i] > 0) || !std::isfinite(v.range_m[i])) continue;
-    removed.p_m.push_back((T_base_cam * (static_cast<double>(v.range_m[i]) * ray(i).normalized())).cast<float>());
-    removed_pix.push_back(i);
+  for (std::size_t row = 0, i = 0; row < ray_b.size(); ++row) {
+    for (std::size_t u = 0; u < W; ++u, ++i) {
+      if (v.in_cloud[i] || !(v.range_m[i] > 0) || !std::isfinite(v.range_m[i])) continue;
+      const Eigen::Vector3d unit = Eigen::Vector3d(ray_a[u], ray_b[row], 1.0).normalized();
+      removed.p_m.push_back((T_base_cam * (static_cast<double>(v.range_m[i]) * unit)).cast<float>());
+      removed_pix.push_back(i);
+    }
   }
   std::vector<bool> keep;
   if (!arm.empty()) cloud::self_filter_model(removed, arm, &keep);
@@ -111,9 +117,10 @@ cloud::DepthView make_view(const cloud::Intrinsics& K, const Iso3& T_base_cam, s
   for (std::size_t i = 0; i < edge_clip_m.size() && i < seen_z.size(); ++i)
     if (seen_z[i] > 0 && seen_z[i] < filled.z_m[i]) edge_clip_m[i] = static_cast<float>(seen_z[i] * ray(i).norm());
   release_arm_outline(v, kArmOutline_px, edge_clip_m);
-  for (std::size_t i = 0; i < v.range_m.size(); ++i)
-    if (v.range_m[i] == cloud::DepthView::kHole && (!(clean.z_m[i] > 0) || clean.z_m[i] > max_range_z_m))
-      v.range_m[i] = static_cast<float>(max_range_z_m * ray(i).norm());
+  for (std::size_t row = 0, i = 0; row < ray_b.size(); ++row)
+    for (std::size_t u = 0; u < W; ++u, ++i)
+      if (v.range_m[i] == cloud::DepthView::kHole && (!(clean.z_m[i] > 0) || clean.z_m[i] > max_range_z_m))
+        v.range_m[i] = static_cast<float>(max_range_z_m * Eigen::Vector3d(ray_a[u], ray_b[row], 1.0).norm());
   return v;
 }
 
