@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "core/default_init_allocator.hpp"
 #include "core/math.hpp"
 #include "core/rng.hpp"
 #include "sim/world.hpp"
@@ -21,24 +22,25 @@ struct FrameResult;
 
 namespace pcavr::dataset {
 
+// The frame arrays grow by resize() and are then written in full (UninitVector: not zeroed first).
 struct CameraData {
   int width = 0, height = 0;
   double fx_px = 0, fy_px = 0, cx_px = 0, cy_px = 0;
   std::size_t frames = 0;
   std::vector<double> time_s;
   std::vector<long long> tick;             // physics tick of the frame (its state is the row state of that tick)
-  std::vector<std::uint8_t> rgb;           // frames x H x W x 3
-  std::vector<std::uint16_t> depth_mm;     // frames x H x W: the sensor's depth (small holes filled)
-  std::vector<std::uint16_t> cloud_depth_mm;  // frames x H x W: the cloud's (5x5x5-median-filtered) depth at its pixels, else 0
+  UninitVector<std::uint8_t> rgb;           // frames x H x W x 3
+  UninitVector<std::uint16_t> depth_mm;     // frames x H x W: the sensor's depth (small holes filled)
+  UninitVector<std::uint16_t> cloud_depth_mm;  // frames x H x W: the cloud's (5x5x5-median-filtered) depth at its pixels, else 0
   bool true_labels = true;
-  std::vector<std::int16_t> labels;        // frames x H x W: MuJoCo body id, -1 none (true_labels only)
+  UninitVector<std::int16_t> labels;        // frames x H x W: MuJoCo body id, -1 none (true_labels only)
   std::vector<double> T_base_cam_true;     // frames x 4 x 4 (optical frame: x right, y down, z forward)
   std::vector<double> T_base_cam_est;      // frames x 4 x 4, by the marker (eq. 1)
   std::vector<std::int8_t> marker_found;
   bool cloud = false;
-  std::vector<float> cloud_points_m;       // all frames' points x 3 (base frame)
-  std::vector<std::int32_t> cloud_labels;  // segmentation label per point
-  std::vector<std::uint32_t> cloud_pixel;  // v * W + u of each point
+  UninitVector<float> cloud_points_m;       // all frames' points x 3 (base frame)
+  UninitVector<std::int32_t> cloud_labels;  // segmentation label per point
+  UninitVector<std::uint32_t> cloud_pixel;  // v * W + u of each point
   std::vector<long long> cloud_offsets;    // frames + 1: frame f's points are [off[f], off[f+1])
   std::string body_names_json;             // ["world", "table", ...] indexed by body id
 };
