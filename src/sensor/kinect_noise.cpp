@@ -7,12 +7,29 @@
 #include <thread>
 
 #include "core/rounding.hpp"
+#include "core/simd.hpp"
+#include "sensor/kinect_quantise.hpp"
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
 
 namespace pcavr::sensor {
+
+namespace detail {
+// One reading of quantised_noisy_depths, the scalar reference of its vector lanes.
+float quantised_noisy_depth(const QuantiseParams& s, double zk, double gk) {
+  const double bf = s.baseline_m * s.focal_px, step_den = s.baseline_m * s.focal_px * s.subpixel, num = bf * s.subpixel;
+  const double dz = zk - s.sigma_z0_m;
+  const double sz = s.sigma_a_m + s.sigma_b_per_m * dz * dz, step = zk * zk / step_den;
+  const double zn = zk + std::sqrt(std::max(sz * sz - step * step / 12.0, 0.0)) * gk;
+  const double dq = round_half_away(bf / zn * s.subpixel);
+  return static_cast<float>(dq > 0 ? num / dq : 0.0);
+}
+
+
+}  // namespace detail
+
 namespace {
 
 // Unit-variance normal deviates by inverse CDF at 2^16 equiprobable levels (tails to ~4.3 sigma),
@@ -97,7 +114,11 @@ inline Draws draw(FastRng& g, const NormalTable& t) {
 // axial_sigma_m, disparity_step_m and quantise_depth_m compute them, operation for operation:
 // two readings at a time in SSE2 lanes (a lane's division and square root are the scalar ones),
 // the divisions and square root being most of a reading's time.
-void quantised_noisy_depths(const KinectNoiseSettings& s, const float* z, const float* g, float* out, std::size_t n) {
+void quantised_noisy_depths(const KinectNoiseSettings& s, const float* z, const float* g, float* out, std::size_t n,
+                            bool wide) {
+  static const detail::QuantiseFn avx512 = detail::quantised_noisy_depths_avx512();
+  const detail::QuantiseParams p{s.sigma_z0_m, s.sigma_a_m, s.sigma_b_per_m, s.baseline_m, s.focal_px, s.subpixel};
+  std::size_t k = wide && avx512 ? avx512(p, z, g, out, n) : 0;
   const double bf = s.baseline_m * s.focal_px, step_den = s.baseline_m * s.focal_px * s.subpixel, num = bf * s.subpixel;
   const auto one = [&](std::size_t k) {
     const double zk = z[k], dz = zk - s.sigma_z0_m;
@@ -106,7 +127,6 @@ void quantised_noisy_depths(const KinectNoiseSettings& s, const float* z, const 
     const double dq = round_half_away(bf / zn * s.subpixel);
     out[k] = static_cast<float>(dq > 0 ? num / dq : 0.0);
   };
-  std::size_t k = 0;
 #if defined(__SSE2__)
   const __m128d z0 = _mm_set1_pd(s.sigma_z0_m), a = _mm_set1_pd(s.sigma_a_m), b = _mm_set1_pd(s.sigma_b_per_m);
   const __m128d den = _mm_set1_pd(step_den), twelve = _mm_set1_pd(12.0), zero = _mm_setzero_pd(), vbf = _mm_set1_pd(bf);
@@ -139,6 +159,12 @@ void quantised_noisy_depths(const KinectNoiseSettings& s, const float* z, const 
 }
 
 }  // namespace
+
+namespace {
+bool wide_lanes = true;
+}
+void set_kinect_noise_wide_lanes(bool on) { wide_lanes = on; }
+bool kinect_noise_wide_lanes() { return wide_lanes; }
 
 double axial_sigma_m(const KinectNoiseSettings& s, double z_m) {
   const double dz = z_m - s.sigma_z0_m;
@@ -185,6 +211,7 @@ NoiseCounts apply_kinect_noise(const cloud::DepthImage& clean, const cloud::Intr
   }
 
   const NormalTable& table = normal_table();
+  const bool wide = kinect_noise_wide_lanes() && cpu_simd_level() == SimdLevel::kAvx512;  // else SSE2 only
   const float edge = static_cast<float>(s.edge_jump_m);
   const double cos_grazing = std::cos(s.grazing_deg * M_PI / 180.0);
   const float lat = static_cast<float>(s.lateral_sigma_px);
@@ -254,7 +281,7 @@ NoiseCounts apply_kinect_noise(const cloud::DepthImage& clean, const cloud::Intr
     // Axial noise, then disparity quantisation. sigma_z(z) was measured on quantised Kinect
     // output, so the Gaussian part is sigma_g^2 = sigma_z^2 - step^2/12 and the total matches.
     if (s.quantise) {
-      quantised_noisy_depths(s, zr.data(), gr.data(), zq.data(), kept);
+      quantised_noisy_depths(s, zr.data(), gr.data(), zq.data(), kept, wide);
     } else {
       for (std::size_t k = 0; k < kept; ++k) zq[k] = static_cast<float>(zr[k] + axial_sigma_m(s, zr[k]) * gr[k]);
     }

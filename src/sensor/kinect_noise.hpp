@@ -31,6 +31,12 @@ struct NoiseCounts {
   std::size_t valid_out = 0;
 };
 
+// The disparity quantiser runs eight readings at a time in AVX-512 lanes where the CPU has them
+// (the same bits as the SSE2 path: test KinectNoise.Avx512LanesGiveTheSameBitsAsSse2). Off: SSE2
+// only, for that comparison. Not thread-safe to change while frames are processed.
+void set_kinect_noise_wide_lanes(bool on);
+bool kinect_noise_wide_lanes();
+
 // Writes the noisy depth into `out` (resized to the clean image). With s.enabled false the output
 // is the clean depth with only the range limits applied. `rng` is advanced by one draw (the
 // per-pixel noise comes from a fast generator seeded by that draw). `source_pixel` (optional)

@@ -2,11 +2,14 @@
 // determinism, and the clean image kept when the noise is off.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 
+#include "core/simd.hpp"
 #include "sensor/kinect_noise.hpp"
 #include "sensor/renderer.hpp"
 #include "core/error.hpp"
@@ -155,6 +158,39 @@ TEST(KinectNoise, DepthEdgesDropOut) {
   const NoiseCounts c = apply_kinect_noise(clean, K, s, rng, out);
   EXPECT_GT(c.edge_dropouts, 0.5 * 2 * 46 * s.edge_dropout_prob);
   EXPECT_EQ(c.grazing_dropouts, 0u);
+}
+
+}  // namespace
+}  // namespace pcavr::sensor
+
+namespace pcavr::sensor {
+namespace {
+
+// The quantiser in AVX-512 lanes against the SSE2 path, bit for bit: a 640 x 480 ramp with
+// steps, and settings that reach its scalar fallback (disparities beyond int32 from depths of
+// a nanometre) and its zero branch (noise so large that the depth turns negative).
+TEST(KinectNoise, Avx512LanesGiveTheSameBitsAsSse2) {
+  if (cpu_simd_level() != SimdLevel::kAvx512) GTEST_SKIP() << "no AVX-512 on this CPU";
+  cloud::Intrinsics K{640, 480, 579.4, 579.4, 319.5, 239.5};
+  cloud::DepthImage clean = ramp(640, 480);
+  for (std::size_t i = 0; i < clean.z_m.size(); i += 97) clean.z_m[i] += 0.3f;  // steps: edges
+  KinectNoiseSettings wild;
+  wild.min_range_m = 0.0;
+  wild.sigma_b_per_m = 5.0;
+  cloud::DepthImage tiny = clean;
+  for (std::size_t i = 0; i < tiny.z_m.size(); i += 13) tiny.z_m[i] = 1e-9f;
+  for (const auto& [s, img] : {std::pair{KinectNoiseSettings{}, clean}, std::pair{wild, tiny}}) {
+    cloud::DepthImage a, b;
+    Rng r1 = make_rng(3), r2 = make_rng(3);
+    set_kinect_noise_wide_lanes(true);
+    apply_kinect_noise(img, K, s, r1, a);
+    set_kinect_noise_wide_lanes(false);
+    apply_kinect_noise(img, K, s, r2, b);
+    set_kinect_noise_wide_lanes(true);
+    ASSERT_EQ(a.z_m.size(), b.z_m.size());
+    EXPECT_EQ(std::memcmp(a.z_m.data(), b.z_m.data(), a.z_m.size() * sizeof(float)), 0);
+    EXPECT_GT(std::count_if(a.z_m.begin(), a.z_m.end(), [](float z) { return z > 0; }), 10000);
+  }
 }
 
 }  // namespace
