@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <functional>
 
@@ -86,6 +87,33 @@ TEST(SimulatedOperator, SameSeedGivesTheSameRouteAndOtherSeedsDiffer) {
   const Result c = run_ideal(operator_profile("novice"), 4, target);
   EXPECT_EQ(a.route, b.route);
   EXPECT_NE(a.route, c.route);
+}
+
+TEST(SimulatedOperator, TheRouteIsPlannedWhenTheReachStartsAReactionTimeAfterTheFirstLook) {
+  // It plans with how sure it is of its position once it has felt what the device does at rest
+  // (in Environment II the guidance): so not at the first look, but when the reach starts.
+  cloud::PointCloud table;
+  add_box(table, Vec3(-0.3, -0.7, -0.12), Vec3(0.3, -0.2, -0.10), 0);
+  const OperatorProfile prof = operator_profile("experienced");
+  MasterSlaveMapping map(MappingSettings{});
+  const Vec3 p_device0(0.02, 0.01, -0.02), start(0.15, -0.35, 0.10);
+  map.index(p_device0, start);
+  SimulatedOperator op(prof, map, Vec3(0, 1, -0.4), 1, 0.001, 0.02);
+  OperatorView v;
+  v.p_device_m = p_device0;
+  v.p_ree_base_m = start;
+  v.p_target_base_m = Vec3(-0.05, -0.55, -0.02);
+  v.display_cloud = &table;
+  const int delay_ticks = static_cast<int>(std::lround(prof.reaction_delay_s / 0.001));
+  for (int k = 0; k < delay_ticks; ++k) {
+    v.t_s = k * 0.001;
+    op.act(v);
+    ASSERT_TRUE(op.route_base_m().empty()) << "planned at t = " << v.t_s << " s";
+  }
+  v.t_s = delay_ticks * 0.001;
+  op.act(v);
+  ASSERT_GE(op.route_base_m().size(), 2u);
+  EXPECT_EQ(op.route_base_m().front(), start);  // from where the hand was at the first look
 }
 
 TEST(SimulatedOperator, NovicesTakeLongerThanExperiencedOperatorsOnAverage) {
