@@ -1,7 +1,5 @@
 #include "operator/route_planner.hpp"
 
-#include "operator/motor_laws.hpp"
-
 #include <algorithm>
 #include <bit>
 #include <cstdint>
@@ -9,6 +7,7 @@
 #include <limits>
 #include <queue>
 
+#include "operator/motor_laws.hpp"
 #include "operator/voxel_flood.hpp"
 
 namespace pcavr::op {

@@ -18,7 +18,7 @@ struct RoutePlan {
   double floor_clearance_m = 0.0; // the least it accepts at all (the tool must fit): see plan_route
   // A step costs length x (1 + v_reach / v_steer(clearance)): in units of 1 / v_reach, the time per
   // metre of a reach at v_reach plus the steering law's at the corridor of steering_corridor_m
-  // (motor_laws.hpp) beyond the tool (see SimulatedOperator::start and advance_route).
+  // (motor_laws.hpp) beyond the tool (see SimulatedOperator::plan_reach and advance_route).
   double reach_speed_m_per_s = 0.2;
   double steering_b_s = 0.1;
   double caution_margin_m = std::numeric_limits<double>::infinity();  // none fits: always the floor

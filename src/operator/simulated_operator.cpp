@@ -114,7 +114,7 @@ void SimulatedOperator::start(const OperatorView& v) {
   tremor_phase_ = phase(rng_);
   tremor_dir_ = gaussian3(rng_, 1.0).normalized();
   std::uniform_real_distribution<double> side(-1.0, 1.0);
-  plan_.side = side(rng_);
+  route_side_ = side(rng_);
   std::fill(ree_history_.begin(), ree_history_.end(), v.p_ree_base_m);
 
   // What it perceives of the displayed scene; the target is the yellow cluster when one is shown.
@@ -147,7 +147,9 @@ void SimulatedOperator::plan_reach() {
   // whatever the device pushes it with at rest, and that sets how sure it is of its position.
   // It keeps the tool a hand's breadth of the map (a voxel) plus its caution margin off what it sees.
   const Vec3& start = start_m_;
-  plan_.min_clearance_m = tool_radius_m_ + kPlanVoxel_m + p_.fit.caution_gain * noise_.depth_sd_m;
+  RoutePlan plan;
+  plan.side = route_side_;
+  plan.min_clearance_m = tool_radius_m_ + kPlanVoxel_m + p_.fit.caution_gain * noise_.depth_sd_m;
   // A hand that starts lower than that (but above the target) comes down from its own height.
   double approach_m = target_points_.empty() ? 0.0 : p_.approach_height_m;
   if (start.z() > target_est_.z()) approach_m = std::min(approach_m, start.z() - target_est_.z());
@@ -157,14 +159,14 @@ void SimulatedOperator::plan_reach() {
   // time the corridor of advance_route allows at the caution margin it has now. It never plans
   // closer than its tool's radius and a millimetre.
   const double reach_m = (above - start).norm();
-  plan_.reach_speed_m_per_s = reach_m / fitts_time_s(p_.fitts_a_s, p_.fitts_b_s_per_bit, reach_m, tolerance_m_);
-  plan_.steering_b_s = p_.steering_b_s;
-  plan_.caution_margin_m = p_.fit.caution_gain * sd_position();
-  plan_.width_fraction = p_.fit.width_fraction;
-  plan_.tool_radius_m = tool_radius_m_;
-  plan_.width_floor_m = tolerance_m_;
-  plan_.floor_clearance_m = tool_radius_m_ + 0.001;
-  route_ = plan_route(space_, start, above, plan_);
+  plan.reach_speed_m_per_s = reach_m / fitts_time_s(p_.fitts_a_s, p_.fitts_b_s_per_bit, reach_m, tolerance_m_);
+  plan.steering_b_s = p_.steering_b_s;
+  plan.caution_margin_m = p_.fit.caution_gain * sd_position();
+  plan.width_fraction = p_.fit.width_fraction;
+  plan.tool_radius_m = tool_radius_m_;
+  plan.width_floor_m = tolerance_m_;
+  plan.floor_clearance_m = tool_radius_m_ + 0.001;
+  route_ = plan_route(space_, start, above, plan);
   if ((above - target_est_).norm() > 1e-9) route_.push_back(target_est_);
   route_end_est_ = target_est_;
   measure_route();

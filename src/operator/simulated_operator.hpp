@@ -28,7 +28,6 @@
 #include "operator/mapping.hpp"
 #include "operator/operator.hpp"
 #include "operator/perceived_space.hpp"
-#include "operator/route_planner.hpp"
 
 namespace pcavr::op {
 
@@ -172,7 +171,7 @@ class SimulatedOperator : public Operator {
   double tool_radius_m_ = 0.01;
   // The route and how far along it the intended hand is.
   Vec3 start_m_ = Vec3::Zero();      // where the hand was at the first look (base frame, m)
-  RoutePlan plan_;
+  double route_side_ = 0;           // its seeded preference for passing left or right (RoutePlan::side)
   std::vector<Vec3> route_;
   std::vector<double> route_s_;      // arc length at each via-point
   double tau_ = 0, route_fitts_s_ = 1, route_s_now_ = 0;

@@ -226,8 +226,8 @@ std::vector<SummaryRow> summarise(const StudySpec& study, const std::vector<Tria
           if (s.trials == 0) continue;  // a profile no operator has
           mean_sd(time, s.time_mean_s, s.time_sd_s);
           s.time_median_s = median_of(time);
-          s.primary_reach_mean_s = primary.empty() ? kNaN : mean_of(primary);
-          s.corrections_mean_s = corrections.empty() ? kNaN : mean_of(corrections);
+          s.primary_reach_mean_s = mean_of(primary);  // NaN when empty
+          s.corrections_mean_s = mean_of(corrections);
           s.slave_time_mean_s = slave_time.empty() ? kNaN : mean_of(slave_time);
           mean_sd(coll, s.collisions_mean, s.collisions_sd);
           s.link_collisions_mean = mean_of(link);
@@ -301,10 +301,9 @@ void where_the_time_goes(std::ostringstream& o, const StudySpec& study, const st
               << fixed(r->primary_reach_mean_s, 2) << " s, then " << fixed(r->corrections_mean_s, 2) << " s of corrections). ";
       }
       if (!base) {
-        // Within a tenth of the subjects' mean counts as at it: the papers give means only.
         if (r->time_mean_s <= paper)
           why << "Faster than the subjects; the median trial takes " << fixed(r->time_median_s, 2) << " s.";
-        else if (r->time_median_s <= 1.1 * paper)
+        else if (r->time_median_s <= 1.1 * paper)  // within a tenth counts as at it: the papers give means only
           why << "The median trial (" << fixed(r->time_median_s, 2)
               << " s) is at the subjects' mean (within 10 %): the difference is a tail of slow trials.";
         else
