@@ -147,10 +147,18 @@ class VoxelHashIndex final : public SpatialIndex {
       cell_of[i] = run;
       ++run_begin_[run + 1];
     }
-    // Pass 3: prefix sums and the scatter into cell-sorted SoA arrays.
+    // Pass 3: prefix sums (and each run's first group, for pass 4) and the scatter into
+    // cell-sorted SoA arrays.
     const std::size_t runs = n_cells_ * static_cast<std::size_t>(n_slots_);
     run_begin_.resize(runs + 1, 0);
-    for (std::size_t r = 0; r < runs; ++r) run_begin_[r + 1] += run_begin_[r];
+    group_begin_.resize(runs + 1);
+    std::uint32_t groups = 0;
+    for (std::size_t r = 0; r < runs; ++r) {
+      group_begin_[r] = groups;
+      groups += (run_begin_[r + 1] + kGroup - 1) / kGroup;
+      run_begin_[r + 1] += run_begin_[r];
+    }
+    group_begin_[runs] = groups;
     const std::size_t n = run_begin_[runs];
     x_.resize(n);
     y_.resize(n);
@@ -178,18 +186,10 @@ class VoxelHashIndex final : public SpatialIndex {
     // the per-point test, far more runs than cell bounds allow; a run the sphere cuts is visited
     // group by group (an organised cloud's group is a piece of one pixel row), so the points
     // handed on as candidates are about those near the sphere, not the whole cell's.
-    box_.resize(runs);
-    group_begin_.resize(runs + 1);
-    {
-      const std::uint32_t* begin = run_begin_.data();
-      std::uint32_t groups = 0;
-      for (std::size_t r = 0; r < runs; ++r) {
-        group_begin_[r] = groups;
-        groups += (begin[r + 1] - begin[r] + kGroup - 1) / kGroup;
-      }
-      group_begin_[runs] = groups;
-      for (int k = 0; k < 3; ++k) glo_[k].resize(groups), ghi_[k].resize(groups);
-    }
+    // Only the boxes of non-empty runs are written: a query never reads an empty run's box, and
+    // on a sprawling cloud most (cell, slot) runs are empty (frame_far_10m: 25k of 188k).
+    if (box_.size() < runs) box_.resize(runs);
+    for (int k = 0; k < 3; ++k) glo_[k].resize(groups), ghi_[k].resize(groups);
     {
       const float* X = x_.data();
       const float* Y = y_.data();
@@ -198,6 +198,7 @@ class VoxelHashIndex final : public SpatialIndex {
       float* lo[3] = {glo_[0].data(), glo_[1].data(), glo_[2].data()};
       float* hi[3] = {ghi_[0].data(), ghi_[1].data(), ghi_[2].data()};
       for (std::size_t r = 0; r < runs; ++r) {
+        if (begin[r] == begin[r + 1]) continue;
         Box bx;
         std::uint32_t g = group_begin_[r];
         for (std::uint32_t j0 = begin[r]; j0 < begin[r + 1]; j0 += kGroup, ++g) {
@@ -436,7 +437,7 @@ class VoxelHashIndex final : public SpatialIndex {
     float lo[3] = {std::numeric_limits<float>::max(), std::numeric_limits<float>::max(), std::numeric_limits<float>::max()};
     float hi[3] = {-std::numeric_limits<float>::max(), -std::numeric_limits<float>::max(), -std::numeric_limits<float>::max()};
   };
-  std::vector<Box> box_;
+  std::vector<Box> box_;  // at least one per run; those of empty runs are stale
   // Points per group: a multiple of the implicit-surface kernel's 16 lanes (see visit_run).
   static constexpr std::uint32_t kGroup = 16;
   // A cut run of at most this many groups is handed on whole.
@@ -447,7 +448,7 @@ class VoxelHashIndex final : public SpatialIndex {
   std::vector<std::uint32_t> group_begin_;  // first group of each run; runs + 1 entries
 
   static constexpr std::uint64_t kEmptyKey = ~0ull;
-  static constexpr int kRecentBits = 8;
+  static constexpr int kRecentBits = 10;
   static constexpr std::size_t kRecent = std::size_t{1} << kRecentBits;
   float cell_m_, inv_cell_;
   float group_r2_max_;  // squared radius beyond which a query takes cut runs whole: (0.75 cell)^2
