@@ -1,5 +1,7 @@
 #include "cloud/self_filter.hpp"
 
+#include "cloud/arm_volume.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -7,7 +9,10 @@
 namespace pcavr::cloud {
 
 bool inside(const Primitive& s, const Eigen::Vector3d& p_base_m) {
-  const Eigen::Vector3d q = s.T_base_shape.inverse() * p_base_m;  // shape frame
+  return inside_shape_frame(s, s.T_base_shape.inverse() * p_base_m);
+}
+
+bool inside_shape_frame(const Primitive& s, const Eigen::Vector3d& q) {
   const double pad = s.padding_m;
   switch (s.type) {
     case Primitive::Type::kSphere:
@@ -46,30 +51,13 @@ void keep_points(PointCloud& cloud, const std::vector<bool>& keep) {
 }
 
 std::size_t self_filter_model(PointCloud& cloud, const std::vector<Primitive>& robot, std::vector<bool>* keep_out) {
-  // Bounding spheres first, and the box around all of them: most points are far from every link.
-  std::vector<Eigen::Vector3f> centre(robot.size());
-  std::vector<float> bound2(robot.size());
-  Eigen::Vector3f lo = Eigen::Vector3f::Constant(std::numeric_limits<float>::max()), hi = -lo;
-  for (std::size_t k = 0; k < robot.size(); ++k) {
-    const double b = robot[k].size.norm() + robot[k].size.y() + robot[k].padding_m;
-    centre[k] = robot[k].T_base_shape.translation().cast<float>();
-    bound2[k] = static_cast<float>(b * b) * 1.0001f + 1e-9f;  // float slack; inside() decides
-    lo = lo.cwiseMin(centre[k] - Eigen::Vector3f::Constant(static_cast<float>(b) * 1.0001f));
-    hi = hi.cwiseMax(centre[k] + Eigen::Vector3f::Constant(static_cast<float>(b) * 1.0001f));
-  }
+  const ArmVolume arm(robot);
   std::vector<bool> keep(cloud.size(), true);
   std::size_t removed = 0;
   for (std::size_t i = 0; i < cloud.size(); ++i) {
-    const Eigen::Vector3f& pf = cloud.p_m[i];
-    if ((pf.array() < lo.array()).any() || (pf.array() > hi.array()).any()) continue;
-    const Eigen::Vector3d p = pf.cast<double>();
-    for (std::size_t k = 0; k < robot.size(); ++k) {
-      if ((pf - centre[k]).squaredNorm() > bound2[k]) continue;
-      if (inside(robot[k], p)) {
-        keep[i] = false;
-        ++removed;
-        break;
-      }
+    if (arm.contains(cloud.p_m[i])) {
+      keep[i] = false;
+      ++removed;
     }
   }
   keep_points(cloud, keep);

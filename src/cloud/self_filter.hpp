@@ -26,6 +26,8 @@ struct Primitive {
 
 // True if p (base frame) lies inside the padded primitive.
 bool inside(const Primitive& s, const Eigen::Vector3d& p_base_m);
+// The same test for a point already in the primitive's own frame (q = T_base_shape⁻¹ p_base_m).
+bool inside_shape_frame(const Primitive& s, const Eigen::Vector3d& q_shape_m);
 
 // Removes the points inside any primitive; returns the count removed. Keeps rgb/labels aligned.
 // `keep` (optional) receives, per input point, whether it was kept.

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "cloud/arm_volume.hpp"
 #include "core/error.hpp"
 #include "core/yaml.hpp"
 
@@ -98,21 +99,19 @@ cloud::DepthView make_view(const cloud::Intrinsics& K, const Iso3& T_base_cam, s
   for (int row = 0; row < K.height; ++row) ray_b[static_cast<std::size_t>(row)] = (row - K.cy_px) / K.fy_px;
   const auto ray = [&](std::size_t i) { return Eigen::Vector3d(ray_a[i % W], ray_b[i / W], 1.0); };
   // Readings the filters removed (the arm's links above the workspace box, flying pixels at its
-  // outline) that lie on the arm impose nothing either.
-  cloud::PointCloud removed;
-  std::vector<std::size_t> removed_pix;
-  for (std::size_t row = 0, i = 0; row < ray_b.size(); ++row) {
-    for (std::size_t u = 0; u < W; ++u, ++i) {
-      if (v.in_cloud[i] || !(v.range_m[i] > 0) || !std::isfinite(v.range_m[i])) continue;
-      const Eigen::Vector3d unit = Eigen::Vector3d(ray_a[u], ray_b[row], 1.0).normalized();
-      removed.p_m.push_back((T_base_cam * (static_cast<double>(v.range_m[i]) * unit)).cast<float>());
-      removed_pix.push_back(i);
+  // outline) that lie on the arm impose nothing either. Each is tested where it is computed: no
+  // cloud of them is gathered.
+  if (!arm.empty()) {
+    const cloud::ArmVolume arm_volume(arm);
+    for (std::size_t row = 0, i = 0; row < ray_b.size(); ++row) {
+      for (std::size_t u = 0; u < W; ++u, ++i) {
+        if (v.in_cloud[i] || !(v.range_m[i] > 0) || !std::isfinite(v.range_m[i])) continue;
+        const Eigen::Vector3d unit = Eigen::Vector3d(ray_a[u], ray_b[row], 1.0).normalized();
+        const Eigen::Vector3f p_base_m = (T_base_cam * (static_cast<double>(v.range_m[i]) * unit)).cast<float>();
+        if (arm_volume.contains(p_base_m)) v.range_m[i] = cloud::DepthView::kUnconstrained;
+      }
     }
   }
-  std::vector<bool> keep;
-  if (!arm.empty()) cloud::self_filter_model(removed, arm, &keep);
-  for (std::size_t k = 0; k < keep.size(); ++k)
-    if (!keep[k]) v.range_m[removed_pix[k]] = cloud::DepthView::kUnconstrained;
   std::vector<float> edge_clip_m(v.range_m.size(), 0.0f);
   for (std::size_t i = 0; i < edge_clip_m.size() && i < seen_z.size(); ++i)
     if (seen_z[i] > 0 && seen_z[i] < filled.z_m[i]) edge_clip_m[i] = static_cast<float>(seen_z[i] * ray(i).norm());
