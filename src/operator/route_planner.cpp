@@ -20,13 +20,8 @@ bool segment_clear(const PerceivedSpace& space, const Vec3& a, const Vec3& b, do
   return true;
 }
 
-namespace {
-
-// A* over voxels whose clearance is at least `c_req` (start and goal voxels always allowed).
-// Returns voxel centres from start to goal; when the goal cannot be reached, empty, or with
-// `to_nearest` the route to the reached voxel nearest the goal, then the goal.
-std::vector<Vec3> astar(const PerceivedSpace& s, const Vec3& start, const Vec3& goal, double c_req, const RoutePlan& plan,
-                        bool to_nearest = false) {
+std::vector<Vec3> voxel_route(const PerceivedSpace& s, const Vec3& start, const Vec3& goal, double c_req,
+                              const RoutePlan& plan, bool to_nearest, CostToGo cost_to_go, VoxelRouteStats* stats) {
   const Eigen::Vector3i n = s.dims();
   const Eigen::Vector3i vs = s.voxel_of(start), vg = s.voxel_of(goal);
   const std::size_t total = static_cast<std::size_t>(n.x()) * static_cast<std::size_t>(n.y()) * static_cast<std::size_t>(n.z());
@@ -48,12 +43,39 @@ std::vector<Vec3> astar(const PerceivedSpace& s, const Vec3& start, const Vec3& 
   const auto key = [](float f, std::int32_t id) {
     return (static_cast<std::uint64_t>(std::bit_cast<std::uint32_t>(f)) << 32) | static_cast<std::uint32_t>(id);
   };
+  const Vec3 cg = s.centre_m(vg.x(), vg.y(), vg.z());
+  // The heuristic bounds the cost to go from below, so the route is the one the bare distance
+  // would give while A* pops far fewer voxels. The clearance is an exact distance field, so a
+  // voxel r from the goal has at most the goal's clearance + r, and a route crosses every shell
+  // of radius r < |v - goal| around the goal: its cost to go is at least the integral of the
+  // step-cost factor at (goal clearance + r) over r. The factor falls as the clearance grows (and
+  // the side term is at least 1); it is taken at the far end of each half-voxel shell and at most
+  // at the widest clearance in the space. Piecewise linear with falling slopes, the bound is also
+  // consistent: a step of length L changes it by at most L times the factor of the voxel it enters.
+  double widest_m = 0.0;
+  for (int k = 0; k < n.z(); ++k)
+    for (int j = 0; j < n.y(); ++j)
+      for (int i = 0; i < n.x(); ++i) widest_m = std::max(widest_m, s.voxel_clearance_m(i, j, k));
+  const double goal_clearance_m = s.voxel_clearance_m(vg.x(), vg.y(), vg.z()) + 1e-6;  // + the field's rounding
+  const double shell_m = 0.5 * s.voxel_m();
+  const auto shells = static_cast<std::size_t>(std::ceil((n.cast<double>() * s.voxel_m()).norm() / shell_m)) + 2;
+  std::vector<double> bound(shells + 1, 0.0), slope(shells);
+  for (std::size_t k = 0; k < shells; ++k) {
+    slope[k] = clearance_cost_factor(plan, std::min(goal_clearance_m + static_cast<double>(k + 1) * shell_m, widest_m));
+    bound[k + 1] = bound[k] + shell_m * slope[k];
+  }
+  const bool bounded = cost_to_go == CostToGo::kShellBound;
+  const auto h = [&](const Vec3& c) {
+    if (!bounded) return 0.0f;
+    const double r = (c - cg).norm();
+    const std::size_t k = std::min(static_cast<std::size_t>(r / shell_m), shells - 1);
+    return static_cast<float>(bound[k] + (r - static_cast<double>(k) * shell_m) * slope[k]);
+  };
   std::priority_queue<std::uint64_t, std::vector<std::uint64_t>, std::greater<>> open;
   const auto is = static_cast<std::int32_t>(s.index(vs.x(), vs.y(), vs.z()));
   const auto ig = static_cast<std::int32_t>(s.index(vg.x(), vg.y(), vg.z()));
-  const Vec3 cg = s.centre_m(vg.x(), vg.y(), vg.z());
   g[static_cast<std::size_t>(is)] = 0;
-  open.push(key(static_cast<float>((s.centre_m(vs.x(), vs.y(), vs.z()) - cg).norm()), is));
+  open.push(key(h(s.centre_m(vs.x(), vs.y(), vs.z())), is));
   const auto nx = static_cast<std::int32_t>(n.x()), nxy = static_cast<std::int32_t>(n.x() * n.y());
   // Voxel centres per axis, the same values as centre_m() (lo + voxel * (i + 0.5), per component).
   std::vector<double> axis[3];
@@ -67,12 +89,14 @@ std::vector<Vec3> astar(const PerceivedSpace& s, const Vec3& start, const Vec3& 
   while (!open.empty()) {
     const std::uint64_t top = open.top();
     open.pop();
+    if (stats) ++stats->pops;
     const float f = std::bit_cast<float>(static_cast<std::uint32_t>(top >> 32));
     const auto id = static_cast<std::int32_t>(static_cast<std::uint32_t>(top));
     if (id == ig) break;
     const int i = id % nx, j = (id / nx) % n.y(), k = id / nxy;
     const Vec3 c = centre(i, j, k);
-    if (f - static_cast<float>((c - cg).norm()) > g[static_cast<std::size_t>(id)] + 1e-6f) continue;  // stale entry
+    if (f > g[static_cast<std::size_t>(id)] + h(c)) continue;  // stale: its g fell since (the same sum as pushed)
+    if (stats) ++stats->expanded;
     for (int dk = -1; dk <= 1; ++dk)
       for (int dj = -1; dj <= 1; ++dj)
         for (int di = -1; di <= 1; ++di) {
@@ -89,7 +113,7 @@ std::vector<Vec3> astar(const PerceivedSpace& s, const Vec3& start, const Vec3& 
           if (gn < g[static_cast<std::size_t>(nb)]) {
             g[static_cast<std::size_t>(nb)] = gn;
             parent[static_cast<std::size_t>(nb)] = id;
-            open.push(key(gn + static_cast<float>((cn - cg).norm()), nb));
+            open.push(key(gn + h(cn), nb));
           }
         }
   }
@@ -114,8 +138,6 @@ std::vector<Vec3> astar(const PerceivedSpace& s, const Vec3& start, const Vec3& 
   return path;
 }
 
-}  // namespace
-
 double clearance_cost_factor(const RoutePlan& plan, double clearance_m) {
   const double corridor_m = steering_corridor_m(clearance_m - plan.tool_radius_m, plan.caution_margin_m, plan.width_fraction,
                                                 std::max(plan.width_floor_m, 1e-6));
@@ -131,13 +153,13 @@ std::vector<Vec3> plan_route(const PerceivedSpace& space, const Vec3& start, con
   const int level = first_reachable_level(space, space.voxel_of(start), space.voxel_of(goal), levels);
   double c = levels[level >= 0 ? static_cast<std::size_t>(level) : levels.size() - 1];  // the clearance the route keeps
   std::vector<Vec3> cells;
-  if (level >= 0) cells = astar(space, start, goal, c, plan);
+  if (level >= 0) cells = voxel_route(space, start, goal, c, plan);
   if (cells.empty()) {
     // A goal beside a surface (the point above a target near the table, in a tight gap) or a
     // start in a corner has less clearance than any level: keep what the ends allow.
     const double tried = c, ends = std::min(space.clearance_m(start), space.clearance_m(goal)) - space.voxel_m();
     c = std::max(plan.floor_clearance_m, ends);
-    if (c < tried) cells = astar(space, start, goal, c, plan, true);
+    if (c < tried) cells = voxel_route(space, start, goal, c, plan, true);
   }
   if (cells.empty()) return {start, goal};
   cells.front() = start;

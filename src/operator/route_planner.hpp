@@ -40,6 +40,22 @@ double clearance_cost_factor(const RoutePlan& plan, double clearance_m);
 // route keeps the corridor its cost chose.
 std::vector<Vec3> plan_route(const PerceivedSpace& space, const Vec3& start_m, const Vec3& goal_m, const RoutePlan& plan);
 
+// The lower bound on the cost to go that orders A*'s open list: kShellBound (route_planner.cpp)
+// or none (Dijkstra's order: the same route, for tests that compare the two).
+enum class CostToGo { kShellBound, kNone };
+struct VoxelRouteStats {
+  long pops = 0;      // entries taken off the open list, stale ones included
+  long expanded = 0;  // voxels expanded (more than once where a later route to one is cheaper)
+};
+
+// A* over the voxels whose clearance is at least `clearance_m` (the start and goal voxels always
+// allowed), 26-connected, each step costing its length x the factor of the voxel it enters (with
+// the side preference). Returns voxel centres from start to goal; when the goal cannot be reached,
+// empty, or with `to_nearest` the route to the reached voxel nearest the goal, then the goal.
+std::vector<Vec3> voxel_route(const PerceivedSpace& space, const Vec3& start_m, const Vec3& goal_m, double clearance_m,
+                              const RoutePlan& plan, bool to_nearest = false, CostToGo cost_to_go = CostToGo::kShellBound,
+                              VoxelRouteStats* stats = nullptr);
+
 // Whether the straight segment keeps `clearance_m` everywhere (sampled at half a voxel).
 bool segment_clear(const PerceivedSpace& space, const Vec3& a_m, const Vec3& b_m, double clearance_m);
 

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <random>
 
 #include "core/rng.hpp"
 #include "operator/box_cloud.hpp"
@@ -94,6 +95,45 @@ TEST(RoutePlanner, ACostlierClearanceKeepsTheShortenedRouteFartherFromTheWall) {
   EXPECT_GE(c_tight, 0.03 - 0.001);              // every route keeps the level it was found at
   EXPECT_LT(c_tight, 0.03 + 0.01);               // shortened to the level without a cost
   EXPECT_GT(c_wide, c_tight + 0.01);             // the steering-time cost keeps a wider corridor
+}
+
+// A table and five boxes of random sizes and places on it, seen exactly.
+PerceivedSpace random_boxes(std::uint64_t seed) {
+  cloud::PointCloud c;
+  add_box(c, Vec3(-0.3, -0.3, -0.01), Vec3(0.3, 0.3, 0.0), 0);
+  Rng rng = make_rng(seed, 7);
+  std::uniform_real_distribution<double> centre(-0.15, 0.15), half(0.01, 0.05), height(0.03, 0.18);
+  for (int b = 0; b < 5; ++b) {
+    const double x = centre(rng), y = centre(rng), hx = half(rng), hy = half(rng);
+    add_box(c, Vec3(x - hx, y - hy, 0.0), Vec3(x + hx, y + hy, height(rng)), 0);
+  }
+  PerceptionNoise exact;
+  exact.depth_sd_m = exact.lateral_sd_m = 0;
+  Rng none = make_rng(1, 1);
+  return PerceivedSpace(c, {}, Vec3(-0.2, -0.2, -0.02), Vec3(0.2, 0.2, 0.24), 0.01, exact, none);
+}
+
+TEST(RoutePlanner, TheBoundedCostToGoFindsDijkstrasVoxelRouteWithFewerPops) {
+  // Steering costs from none (the bound is the bare distance) to the narrow-corridor operator of
+  // Environment I (a margin wider than any free space), with and without a side preference.
+  long bounded = 0, dijkstra = 0;
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+    const PerceivedSpace s = random_boxes(seed);
+    for (const double cost : {0.0, 0.2, 1.0}) {
+      RoutePlan p = steering_plan(cost);
+      p.side = seed % 2 ? 0.7 : -0.3;
+      const Vec3 start(-0.17, -0.17, 0.015), goal(0.16, 0.15, 0.02);  // both near the table
+      VoxelRouteStats with_bound, without;
+      const std::vector<Vec3> a = voxel_route(s, start, goal, 0.011, p, false, CostToGo::kShellBound, &with_bound);
+      const std::vector<Vec3> b = voxel_route(s, start, goal, 0.011, p, false, CostToGo::kNone, &without);
+      ASSERT_FALSE(b.empty()) << "seed " << seed;
+      EXPECT_EQ(a, b) << "seed " << seed << ", cost " << cost;
+      EXPECT_LE(with_bound.expanded, without.expanded) << "seed " << seed << ", cost " << cost;
+      bounded += with_bound.expanded;
+      dijkstra += without.expanded;
+    }
+  }
+  EXPECT_LT(bounded, dijkstra * 3 / 4);  // 0.03 to 0.91 of them here, least where the costs are even
 }
 
 }  // namespace
