@@ -66,6 +66,7 @@ World World::load(const std::string& scene_path) {
   mjData* d = pool ? pool->acquire(m) : mj_makeData(m);
   World w(m, d, scene_path, pool);
   w.arm_ = resolve_arm(m, scene_path);
+  w.contact_free_ = ContactFreeSteps(m, w.arm_);
   w.reset();
   return w;
 }
@@ -79,6 +80,7 @@ World World::clone() const {
   mj_copyData(d, m, d_);
   World w(m, d, path_);
   w.arm_ = arm_;
+  w.contact_free_ = contact_free_;
   return w;
 }
 
@@ -87,7 +89,8 @@ World::World(World&& o) noexcept
       d_(std::exchange(o.d_, nullptr)),
       pool_(std::move(o.pool_)),
       path_(std::move(o.path_)),
-      arm_(std::move(o.arm_)) {}
+      arm_(std::move(o.arm_)),
+      contact_free_(std::move(o.contact_free_)) {}
 
 World& World::operator=(World&& o) noexcept {
   if (this != &o) {
@@ -97,6 +100,7 @@ World& World::operator=(World&& o) noexcept {
     pool_ = std::move(o.pool_);
     path_ = std::move(o.path_);
     arm_ = std::move(o.arm_);
+    contact_free_ = std::move(o.contact_free_);
   }
   return *this;
 }
@@ -116,6 +120,23 @@ void World::reset(const std::string& keyframe) {
   if (key >= 0) mj_resetDataKeyframe(m_, d_, key);
   else mj_resetData(m_, d_);
   mj_forward(m_, d_);
+}
+
+void World::begin_step() {
+  if (!contact_free_.before_step(m_, d_)) {
+    mj_step1(m_, d_);
+    contact_free_.after_detection(m_, d_);
+    return;
+  }
+  // MuJoCo's collision detection would find no contact: the step runs without it (the flag is put
+  // back even when a MuJoCo warning throws).
+  struct Restore {
+    mjModel* m;
+    int flags;
+    ~Restore() { m->opt.disableflags = flags; }
+  } restore{m_, m_->opt.disableflags};
+  m_->opt.disableflags |= mjDSBL_CONTACT;
+  mj_step1(m_, d_);
 }
 
 void World::set_sensors(bool on) {

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "core/math.hpp"
+#include "sim/contact_free_steps.hpp"
 #include "sim/model_cache.hpp"
 
 namespace pcavr::sim {
@@ -75,8 +76,10 @@ class World {
 
   // One physics step, split so a controller can act on fresh dynamics in between:
   // begin_step() computes positions, velocities, mass matrix, bias forces and contacts at the
-  // current state; the controller writes data()->ctrl; end_step() integrates.
-  void begin_step() { mj_step1(m_, d_); }
+  // current state; the controller writes data()->ctrl; end_step() integrates. A step on which the
+  // arm cannot touch anything skips MuJoCo's collision detection (contact_free_steps.hpp).
+  void begin_step();
+  const ContactFreeSteps& contact_free_steps() const { return contact_free_; }
   void end_step() { mj_step2(m_, d_); }
   void step() { begin_step(); end_step(); }
 
@@ -112,6 +115,7 @@ class World {
   std::shared_ptr<DataPool> pool_;  // where d_ came from (model cache on), else null
   std::string path_;
   ArmIndex arm_;
+  ContactFreeSteps contact_free_;
 };
 
 // Installs MuJoCo error/warning handlers that throw RuntimeError instead of exiting the process
