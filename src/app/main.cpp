@@ -8,6 +8,7 @@
 
 #include "app/command.hpp"
 #include "core/error.hpp"
+#include "core/heap_reuse.hpp"
 #include "core/interrupt.hpp"
 
 namespace pcavr::app {
@@ -46,6 +47,7 @@ void print_help() {
 int main(int argc, char** argv) {
   using namespace pcavr;
   using namespace pcavr::app;
+  keep_freed_memory_for_reuse();
   std::vector<std::string> args(argv + 1, argv + argc);
   if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help") {
     print_help();

@@ -3,6 +3,8 @@
 // Run: build/tests/bench/bench_estimation [--benchmark_filter=...]
 #include <benchmark/benchmark.h>
 
+#include "bench/bench_main.hpp"
+
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -81,4 +83,4 @@ BENCHMARK(BM_BslsUpdate)->RangeMultiplier(4)->Range(16, 4096)->Complexity(benchm
 
 }  // namespace
 
-BENCHMARK_MAIN();
+PCAVR_BENCHMARK_MAIN()

@@ -27,6 +27,7 @@
 #include <string>
 #include <vector>
 
+#include "core/heap_reuse.hpp"
 #include "haptics/kinect_like_cloud.hpp"
 #include "core/files.hpp"
 #include "core/simd.hpp"
@@ -452,6 +453,7 @@ void register_all() {
 }  // namespace
 
 int main(int argc, char** argv) {
+  pcavr::keep_freed_memory_for_reuse();
   register_all();
   benchmark::Initialize(&argc, argv);
   benchmark::RunSpecifiedBenchmarks();

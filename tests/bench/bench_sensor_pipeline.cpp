@@ -4,6 +4,8 @@
 //   build/tests/bench/bench_sensor_pipeline --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
+#include "bench/bench_main.hpp"
+
 #include <memory>
 
 #include "cloud/marker_registration.hpp"
@@ -164,4 +166,4 @@ BENCHMARK(BM_PipelineFrame)->Arg(1)->Arg(0)->MeasureProcessCPUTime()->Unit(bench
 }  // namespace
 }  // namespace pcavr::sensor
 
-BENCHMARK_MAIN();
+PCAVR_BENCHMARK_MAIN()

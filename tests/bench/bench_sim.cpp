@@ -5,6 +5,8 @@
 // contact_free_steps.hpp); /0: the detector on every step, for the ratio in the same run.
 #include <benchmark/benchmark.h>
 
+#include "bench/bench_main.hpp"
+
 #include <cmath>
 
 #include "core/files.hpp"
@@ -42,4 +44,4 @@ BENCHMARK(BM_PhysicsControllerStep)->Arg(1)->Arg(0)->Unit(benchmark::kMicrosecon
 
 }  // namespace
 
-BENCHMARK_MAIN();
+PCAVR_BENCHMARK_MAIN()

@@ -7,6 +7,8 @@
 //
 // Counters: trials, trials_per_s, and wall seconds per trial per worker.
 #include <benchmark/benchmark.h>
+
+#include "bench/bench_main.hpp"
 #include <unistd.h>
 
 #include <cstdlib>
@@ -57,4 +59,4 @@ BENCHMARK(BM_PaperStudyTaskII)
 
 }  // namespace
 
-BENCHMARK_MAIN();
+PCAVR_BENCHMARK_MAIN()

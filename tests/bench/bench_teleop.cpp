@@ -3,6 +3,8 @@
 // physics), set-up included. Counter x_realtime = simulated seconds per wall-clock second.
 #include <benchmark/benchmark.h>
 
+#include "bench/bench_main.hpp"
+
 #include <string>
 #include <vector>
 
@@ -76,4 +78,4 @@ BENCHMARK_CAPTURE(BM_LoopTicks, T2_env1_scene_cloud_baseline, "config/scenarios/
 
 }  // namespace
 
-BENCHMARK_MAIN();
+PCAVR_BENCHMARK_MAIN()
