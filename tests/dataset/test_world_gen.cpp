@@ -18,6 +18,7 @@
 #include "dataset/spec.hpp"
 #include "dataset/world_gen.hpp"
 #include "sensor/frame_pipeline.hpp"
+#include "sim/contact_free_steps.hpp"
 #include "sim/world.hpp"
 #include "teleop/scene_cloud.hpp"
 
@@ -248,6 +249,44 @@ TEST(WorldGen, CapsuleDrawsStandOnTheTableWithinTheirRanges) {
   EXPECT_LT(capsules, 320);
   EXPECT_GT(spheres, 60);
   EXPECT_GT(others, 160);
+}
+
+// In randomised worlds (capsules, spheres), a posture the contact-free steps certify, from budgets
+// taken at a random reference posture, has no contact by MuJoCo's own detector.
+TEST(WorldGen, ContactFreeStepsCertifyOnlyPosturesWithoutContactInRandomWorlds) {
+  const DatasetSpec spec =
+      load_dataset_spec("config/dataset/example.yaml", {"randomize.sphere_probability=0.3", "randomize.capsule_probability=0.5"});
+  int certified = 0, in_contact = 0;
+  for (std::uint64_t seed : {4u, 9u, 17u, 30u}) {
+    const GeneratedWorld g = generate_world(spec, kScene, seed, work("cf"));
+    const ModelDir dir(work("cf_model"), g.mjcf, scene_textures_dir());
+    sim::World world = sim::World::load(dir.xml().string());
+    const mjModel* m = world.model();
+    ASSERT_TRUE(world.contact_free_steps().enabled());
+    std::mt19937_64 rng(seed);
+    for (int k = 0; k < 300; ++k) {
+      VecX q_ref(sim::kArmDof), q(sim::kArmDof);
+      const double scale = std::pow(10.0, std::uniform_real_distribution<double>(-4.0, -1.3)(rng));  // rad
+      for (int i = 0; i < sim::kArmDof; ++i) {
+        const int j = world.arm().joint[i];
+        q_ref[i] = std::uniform_real_distribution<double>(m->jnt_range[2 * j], m->jnt_range[2 * j + 1])(rng);
+        q[i] = q_ref[i] + scale * std::uniform_real_distribution<double>(-1.0, 1.0)(rng);
+      }
+      sim::ContactFreeSteps steps(m, world.arm());
+      world.set_arm_q(q_ref);
+      steps.after_detection(m, world.data());
+      for (int i = 0; i < sim::kArmDof; ++i) world.data()->qpos[world.arm().qpos_adr[i]] = q[i];
+      const bool free = steps.before_step(m, world.data());
+      world.set_arm_q(q);
+      if (free) {
+        ++certified;
+        ASSERT_EQ(world.data()->ncon, 0) << "seed " << seed << ", posture " << k;
+      }
+      in_contact += world.data()->ncon > 0;
+    }
+  }
+  EXPECT_GT(certified, 300);
+  EXPECT_GT(in_contact, 30);
 }
 
 // The scene cloud of a capsule world: every point of a capsule's cluster lies on the analytic
