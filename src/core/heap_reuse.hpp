@@ -7,7 +7,8 @@
 // changes no result, only where the memory comes from.
 namespace pcavr {
 
-// Sets glibc's mmap threshold to its largest value (32 MiB) and the trim threshold to 1 GiB.
+// Sets glibc's mmap threshold to its largest value (32 MiB) and the trim threshold to 1 GiB;
+// with PCAVR_NO_HEAP_REUSE in the environment it leaves glibc's defaults (to measure the difference).
 void keep_freed_memory_for_reuse();
 
 }  // namespace pcavr
