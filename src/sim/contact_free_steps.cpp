@@ -42,17 +42,24 @@ bool mujoco_pairs(const mjModel* m, int a, int b) {
   return !(filterparent && wa && wb && (wa == pb || wb == pa));
 }
 
-// A lower bound on the distance between arm geom a and geom e at d's poses (m; may be negative).
-double distance_bound_m(const mjModel* m, const mjData* d, int a, int e) {
+// The gap between the bounding spheres of geoms a and e (neither a plane) at d's poses (m).
+double sphere_gap_m(const mjModel* m, const mjData* d, int a, int e) {
   const mjtNum* ca = d->geom_xpos + 3 * a;
   const mjtNum* ce = d->geom_xpos + 3 * e;
+  const double dx = ca[0] - ce[0], dy = ca[1] - ce[1], dz = ca[2] - ce[2];
+  return std::sqrt(dx * dx + dy * dy + dz * dz) - m->geom_rbound[a] - m->geom_rbound[e];
+}
+
+// A lower bound on the distance between arm geom a and geom e at d's poses (m; may be negative).
+double distance_bound_m(const mjModel* m, const mjData* d, int a, int e) {
   if (m->geom_type[e] == mjGEOM_PLANE) {  // its half-space, normal along the plane's z axis
+    const mjtNum* ca = d->geom_xpos + 3 * a;
+    const mjtNum* ce = d->geom_xpos + 3 * e;
     const mjtNum* r = d->geom_xmat + 9 * e;
     return r[2] * (ca[0] - ce[0]) + r[5] * (ca[1] - ce[1]) + r[8] * (ca[2] - ce[2]) - m->geom_rbound[a];
   }
   if (prefilter_type(m->geom_type[a]) && prefilter_type(m->geom_type[e])) return prefilter_gap_m(m, d, a, e);
-  const double dx = ca[0] - ce[0], dy = ca[1] - ce[1], dz = ca[2] - ce[2];
-  return std::sqrt(dx * dx + dy * dy + dz * dz) - m->geom_rbound[a] - m->geom_rbound[e];
+  return sphere_gap_m(m, d, a, e);
 }
 
 }  // namespace
@@ -123,14 +130,10 @@ void ContactFreeSteps::after_detection(const mjModel* m, const mjData* d) {
   for (std::size_t j = 0; j < q_ref_rad_.size(); ++j) q_ref_rad_[j] = d->qpos[qpos_adr_[j]];
   for (ArmGeom& a : geoms_) {
     double budget = kBudgetCap_m;
-    const mjtNum* ca = d->geom_xpos + 3 * a.geom;
     for (const int e : a.others) {
       const double margin = std::max(m->geom_margin[a.geom], m->geom_margin[e]);
-      if (m->geom_type[e] != mjGEOM_PLANE) {  // the bounding spheres first: cheap, often enough
-        const mjtNum* ce = d->geom_xpos + 3 * e;
-        const double dx = ca[0] - ce[0], dy = ca[1] - ce[1], dz = ca[2] - ce[2];
-        if (std::sqrt(dx * dx + dy * dy + dz * dz) - m->geom_rbound[a.geom] - m->geom_rbound[e] - margin >= budget) continue;
-      }
+      // The bounding spheres first: cheap, and often enough.
+      if (m->geom_type[e] != mjGEOM_PLANE && sphere_gap_m(m, d, a.geom, e) - margin >= budget) continue;
       budget = std::min(budget, distance_bound_m(m, d, a.geom, e) - margin);
     }
     a.budget_m = budget - kContactFreeSlack_m;

@@ -228,7 +228,7 @@ std::vector<SummaryRow> summarise(const StudySpec& study, const std::vector<Tria
           s.time_median_s = median_of(time);
           s.primary_reach_mean_s = mean_of(primary);  // NaN when empty
           s.corrections_mean_s = mean_of(corrections);
-          s.slave_time_mean_s = slave_time.empty() ? kNaN : mean_of(slave_time);
+          s.slave_time_mean_s = mean_of(slave_time);
           mean_sd(coll, s.collisions_mean, s.collisions_sd);
           s.link_collisions_mean = mean_of(link);
           s.path_length_mean_m = mean_of(path);
