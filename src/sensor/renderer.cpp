@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/error.hpp"
+#include "sensor/model_textures.hpp"
 
 #if defined(__SANITIZE_ADDRESS__)
 // libOSMesa (Mesa 22) keeps the framebuffer it creates in OSMesaMakeCurrent on a process-wide
@@ -44,7 +45,14 @@ OffscreenRenderer::OffscreenRenderer(const mjModel* m, const std::string& camera
   mjv_defaultOption(&gl_->opt);
   mjv_defaultCamera(&gl_->cam);
   mjv_makeScene(m, &gl_->scn, 2000);
-  mjr_makeContext(m, &gl_->con, mjFONTSCALE_100);
+  // The context is made from a shallow copy of the model: without a shadow map (no pass of this
+  // renderer draws shadows; a 2048^2 map is 16 MB to allocate and clear) and without textures,
+  // which upload_model_textures then adds as mjr_makeContext would, their mip levels reused.
+  mjModel context_model = *m;
+  context_model.vis.quality.shadowsize = 0;
+  context_model.ntex = 0;
+  mjr_makeContext(&context_model, &gl_->con, mjFONTSCALE_100);
+  upload_model_textures(m, &gl_->con);
   mjr_setBuffer(mjFB_OFFSCREEN, &gl_->con);
   if (gl_->con.currentBuffer != mjFB_OFFSCREEN) throw RuntimeError("MuJoCo offscreen buffer not available");
   gl_->cam.type = mjCAMERA_FIXED;

@@ -43,6 +43,24 @@ BENCHMARK_CAPTURE(BM_ClosedLoop, T2_env2_laff_kinect_30Hz, "config/scenarios/pap
 BENCHMARK_CAPTURE(BM_ClosedLoop, T2_env2_laff_kinect_30Hz_inline, "config/scenarios/paper000_T2_env2.yaml", true, false)
     ->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(3)->UseRealTime();
 
+// The set-up of a run alone (world, rig, the camera's workers and their renderers, the first
+// frame, the operator's plan): the part of BM_ClosedLoop that does not scale with the run.
+void BM_LoopSetup(benchmark::State& state, const char* scenario, bool live_camera) {
+  std::vector<std::string> set{"duration_s=5", "stop_when_done=false"};
+  if (live_camera) set.insert(set.end(), {"cloud.source=kinect", "cloud.static_cloud=false", "cloud.rate_hz=30"});
+  const teleop::Scenario sc = teleop::load_scenario(resolve_data_path(scenario).string(), set);
+  for (auto _ : state) {
+    teleop::RunOptions opt;
+    opt.record = false;
+    teleop::Loop loop = teleop::make_loop(sc, opt);
+    benchmark::DoNotOptimize(loop.state.tick);
+  }
+}
+BENCHMARK_CAPTURE(BM_LoopSetup, T2_env2_laff_kinect_30Hz, "config/scenarios/paper000_T2_env2.yaml", true)
+    ->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(5)->UseRealTime();
+BENCHMARK_CAPTURE(BM_LoopSetup, T2_env2_laff_scene_cloud, "config/scenarios/paper000_T2_env2.yaml", false)
+    ->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(5)->UseRealTime();
+
 // Issue 14, point 4: the ticks alone (set-up outside the timing), 20 s simulated without
 // stopping at the target. `baseline` puts back what the loop did before issue 14's changes to
 // the tick (MuJoCo's own narrow phase for every pair, the wrist sensor's pass every step), in the

@@ -9,6 +9,7 @@
 #include "cloud/marker_registration.hpp"
 #include "core/error.hpp"
 #include "sensor/ground_truth.hpp"
+#include "sensor/model_textures.hpp"
 #include "sensor/renderer.hpp"
 #include "sim/world.hpp"
 
@@ -135,6 +136,36 @@ TEST(Renderer, MarkerCornersAndPoseMatchTheTruthOnATiltedView) {
   }
   mj_deleteData(d);
   mj_deleteModel(m);
+}
+
+// A renderer whose textures are uploaded from another context's mip levels draws the same bytes
+// as one whose GL context generated them (the floor's checker is minified across the image, the
+// marker's 336-texel texture has odd-sized levels).
+TEST(Renderer, ReusedMipLevelsRenderTheSameBytesAsGeneratedOnes) {
+  sim::World world = sim::World::load("scenes/workcell.xml");
+  world.reset();
+  mj_forward(world.model(), world.data());
+  const auto frame_of = [&world] {
+    OffscreenRenderer r(world.model(), "kinect", 640, 480);
+    RenderedFrame f;
+    r.render(world.model(), world.data(), f);
+    return f;
+  };
+  set_mip_level_reuse(false);
+  const RenderedFrame generated = frame_of();
+  set_mip_level_reuse(true);
+  const RenderedFrame first = frame_of();  // generates the levels unless an earlier test did
+  const long before = textures_uploaded_from_reused_levels();
+  const RenderedFrame reused = frame_of();
+  EXPECT_EQ(textures_uploaded_from_reused_levels() - before, world.model()->ntex);
+  ASSERT_EQ(world.model()->ntex, 2);
+  EXPECT_TRUE(first.rgb.rgb == generated.rgb.rgb);
+  EXPECT_TRUE(reused.rgb.rgb == generated.rgb.rgb);
+  EXPECT_TRUE(reused.depth.z_m == generated.depth.z_m);
+  // The floor's checker is in view: its two shades (and their filtered mixes) differ.
+  std::size_t distinct = 0;
+  for (std::size_t i = 3; i < reused.rgb.rgb.size(); i += 3) distinct += reused.rgb.rgb[i] != reused.rgb.rgb[i - 3];
+  EXPECT_GT(distinct, 10000u);
 }
 
 TEST(Renderer, MissingCameraIsAnInputError) {
