@@ -7,6 +7,7 @@
 
 #include <Eigen/Geometry>
 
+#include "cloud/rgbd.hpp"
 #include "cloud/self_filter.hpp"
 
 namespace pcavr::cloud {
@@ -18,6 +19,15 @@ class ArmVolume {
   // True if p (base frame, m) lies inside any padded primitive.
   bool contains(const Eigen::Vector3f& p_base_m) const;
   bool empty() const { return shapes_.empty(); }
+
+  // Per row of camera K's image (at T_cam_base, optical frame), the columns lo..hi (inclusive;
+  // lo > hi: none) outside which no pixel's ray meets the volume: a point it contains, seen by
+  // that camera, lies on the ray of a pixel in them. Each bounding sphere is bounded in the
+  // image with a pixel of margin; a sphere reaching the camera's plane takes every pixel.
+  struct ImageRows {
+    std::vector<int> lo, hi;
+  };
+  ImageRows image_rows(const Intrinsics& K, const Eigen::Isometry3d& T_cam_base) const;
 
  private:
   struct Shape {

@@ -101,12 +101,15 @@ cloud::DepthView make_view(const cloud::Intrinsics& K, const Iso3& T_base_cam, s
   // Readings the filters removed (the arm's links above the workspace box, flying pixels at its
   // outline) that lie on the arm impose nothing either. Each is tested where it is computed: no
   // cloud of them is gathered.
+  // Only the pixels whose rays may meet the arm are tested (ArmVolume::image_rows).
   if (!arm.empty()) {
     const cloud::ArmVolume arm_volume(arm);
-    for (std::size_t row = 0, i = 0; row < ray_b.size(); ++row) {
-      for (std::size_t u = 0; u < W; ++u, ++i) {
+    const cloud::ArmVolume::ImageRows rows = arm_volume.image_rows(K, T_base_cam.inverse());
+    for (std::size_t row = 0; row < ray_b.size(); ++row) {
+      for (int u = rows.lo[row]; u <= rows.hi[row]; ++u) {
+        const std::size_t i = row * W + static_cast<std::size_t>(u);
         if (v.in_cloud[i] || !(v.range_m[i] > 0) || !std::isfinite(v.range_m[i])) continue;
-        const Eigen::Vector3d unit = Eigen::Vector3d(ray_a[u], ray_b[row], 1.0).normalized();
+        const Eigen::Vector3d unit = Eigen::Vector3d(ray_a[static_cast<std::size_t>(u)], ray_b[row], 1.0).normalized();
         const Eigen::Vector3f p_base_m = (T_base_cam * (static_cast<double>(v.range_m[i]) * unit)).cast<float>();
         if (arm_volume.contains(p_base_m)) v.range_m[i] = cloud::DepthView::kUnconstrained;
       }

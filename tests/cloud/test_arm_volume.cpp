@@ -41,6 +41,44 @@ TEST(ArmVolume, ContainsExactlyThePointsInsideSomePaddedPrimitive) {
   EXPECT_GT(in, 1000);  // the sample reaches inside every shape's neighbourhood, not only outside
 }
 
+// Every pixel whose ray meets the volume lies in image_rows' columns: pixels of a camera looking
+// at the shapes from three poses (one close enough that a sphere reaches its plane), points along
+// each pixel's ray built as the seen-free view builds them.
+TEST(ArmVolume, ImageRowsHoldEveryPixelWhoseRayMeetsTheVolume) {
+  const ArmVolume volume(one_of_each());
+  Intrinsics K;
+  K.width = 160;
+  K.height = 120;
+  K.fx_px = K.fy_px = 145.0;
+  K.cx_px = 79.5;
+  K.cy_px = 59.5;
+  const Eigen::Isometry3d views[] = {
+      Eigen::Translation3d(0.0, -1.4, 0.6) * Eigen::AngleAxisd(-1.9, Eigen::Vector3d::UnitX()),
+      Eigen::Translation3d(0.9, -0.9, 1.0) * Eigen::AngleAxisd(-2.3, Eigen::Vector3d(1, 0.4, 0.2).normalized()),
+      Eigen::Translation3d(-0.6, 0.1, 0.45) * Eigen::AngleAxisd(3.1, Eigen::Vector3d::UnitX())};  // 0.15 m above the sphere
+  int met = 0;
+  std::size_t tested = 0, pixels = 0;
+  for (const Eigen::Isometry3d& T_base_cam : views) {
+    const ArmVolume::ImageRows rows = volume.image_rows(K, T_base_cam.inverse());
+    for (int v = 0; v < K.height; ++v) {
+      tested += static_cast<std::size_t>(std::max(0, rows.hi[static_cast<std::size_t>(v)] - rows.lo[static_cast<std::size_t>(v)] + 1));
+      for (int u = 0; u < K.width; ++u) {
+        ++pixels;
+        const Eigen::Vector3d unit = Eigen::Vector3d((u - K.cx_px) / K.fx_px, (v - K.cy_px) / K.fy_px, 1.0).normalized();
+        for (double range = 0.01; range < 3.0; range += 0.0025) {
+          const Eigen::Vector3f p_base_m = (T_base_cam * (range * unit)).cast<float>();
+          if (!volume.contains(p_base_m)) continue;
+          ++met;
+          ASSERT_GE(u, rows.lo[static_cast<std::size_t>(v)]) << "view pixel " << u << "," << v;
+          ASSERT_LE(u, rows.hi[static_cast<std::size_t>(v)]) << "view pixel " << u << "," << v;
+        }
+      }
+    }
+  }
+  EXPECT_GT(met, 10000);
+  EXPECT_LT(tested, pixels * 9 / 10);  // and it leaves pixels out
+}
+
 TEST(ArmVolume, NoPrimitivesContainNothing) {
   const ArmVolume volume({});
   EXPECT_TRUE(volume.empty());
