@@ -2,6 +2,8 @@
 
 #include <GL/osmesa.h>
 
+#include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <vector>
 
@@ -16,6 +18,10 @@ extern "C" __attribute__((weak)) const char* __lsan_default_suppressions() { ret
 #endif
 
 namespace pcavr::sensor {
+
+namespace {
+std::atomic<bool> planes_last{true};
+}
 
 struct OffscreenRenderer::Gl {
   OSMesaContext ctx = nullptr;
@@ -93,6 +99,14 @@ void OffscreenRenderer::make_current() {
 void OffscreenRenderer::update_scene(const mjModel* m, mjData* d) {
   make_current();
   mjv_updateScene(m, d, &gl_->opt, nullptr, &gl_->cam, mjCAT_ALL, &gl_->scn);
+  if (planes_last) draw_planes_last(gl_->scn);
+}
+
+void set_planes_drawn_last(bool on) { planes_last = on; }
+
+void draw_planes_last(mjvScene& scn) {
+  const auto opaque_plane = [](const mjvGeom& g) { return g.type == mjGEOM_PLANE && g.rgba[3] >= 1.0f; };
+  std::stable_partition(scn.geoms, scn.geoms + scn.ngeom, [&](const mjvGeom& g) { return !opaque_plane(g); });
 }
 
 void OffscreenRenderer::render(const mjModel* m, mjData* d, RenderedFrame& out) {

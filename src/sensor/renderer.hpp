@@ -51,6 +51,16 @@ class OffscreenRenderer {
   cloud::Intrinsics K_;
 };
 
+// The scene's opaque planes moved behind every other geom in drawing order, the rest in their
+// order. Drawn first, the floor's textured fragments were shaded under everything in front of
+// it (about 1.7 of a render's 8.4 CPU-ms); drawn last, the depth test rejects them. The image is
+// the same unless a fragment of another geom has the plane's depth value exactly at a pixel
+// (MuJoCo tests depth with GL_LEQUAL, so the later of two equal fragments wins): the work cell's
+// and the randomised worlds' frames compare byte for byte (tests/sensor/test_renderer.cpp).
+void draw_planes_last(mjvScene& scn);
+// Off: the renderers draw in mjv_updateScene's order (for A/B runs and the tests).
+void set_planes_drawn_last(bool on);
+
 // Depth buffer (bottom-up rows, values in [0, 1]) to metric z along the optical axis (top row
 // first): z = n / (1 - d (1 - n/f)) with n = znear x extent, f = zfar x extent; d = 1 (far plane,
 // nothing hit) gives 0 = no reading.

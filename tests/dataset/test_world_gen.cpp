@@ -18,6 +18,8 @@
 #include "dataset/spec.hpp"
 #include "dataset/world_gen.hpp"
 #include "sensor/frame_pipeline.hpp"
+#include "sensor/model_textures.hpp"
+#include "sensor/renderer.hpp"
 #include "sim/contact_free_steps.hpp"
 #include "sim/world.hpp"
 #include "teleop/scene_cloud.hpp"
@@ -287,6 +289,39 @@ TEST(WorldGen, ContactFreeStepsCertifyOnlyPosturesWithoutContactInRandomWorlds) 
   }
   EXPECT_GT(certified, 300);
   EXPECT_GT(in_contact, 30);
+}
+
+// The renderer's two set-up and drawing shortcuts in randomised worlds (table textures, lights,
+// camera poses, shapes): textures from reused mip levels and planes drawn last give the bytes of
+// MuJoCo's own upload and drawing order (RGB, depth, geom ids).
+TEST(WorldGen, RandomisedWorldsRenderTheSameBytesWithReusedMipLevelsAndPlanesLast) {
+  const DatasetSpec spec = load_dataset_spec("config/dataset/example.yaml", {"randomize.capsule_probability=0.3"});
+  for (std::uint64_t seed : {5u, 12u, 27u}) {
+    const GeneratedWorld g = generate_world(spec, kScene, seed, work("rb"));
+    const ModelDir dir(work("rb_model"), g.mjcf, scene_textures_dir());
+    sim::World world = sim::World::load(dir.xml().string());
+    world.reset();
+    mj_forward(world.model(), world.data());
+    const auto frame = [&world](bool shortcuts, sensor::RenderedFrame& f, cloud::LabelImage& ids) {
+      sensor::set_mip_level_reuse(shortcuts);
+      sensor::set_planes_drawn_last(shortcuts);
+      sensor::OffscreenRenderer r(world.model(), "kinect", 640, 480);
+      r.render(world.model(), world.data(), f);
+      r.render_segmentation(world.model(), world.data(), ids);
+    };
+    sensor::RenderedFrame own, warm, reused;
+    cloud::LabelImage own_ids, warm_ids, reused_ids;
+    frame(false, own, own_ids);
+    frame(true, warm, warm_ids);  // the levels generated and kept
+    const long before = sensor::textures_uploaded_from_reused_levels();
+    frame(true, reused, reused_ids);
+    EXPECT_EQ(sensor::textures_uploaded_from_reused_levels() - before, world.model()->ntex) << "seed " << seed;
+    EXPECT_TRUE(reused.rgb.rgb == own.rgb.rgb) << "seed " << seed;
+    EXPECT_TRUE(reused.depth.z_m == own.depth.z_m) << "seed " << seed;
+    EXPECT_TRUE(reused_ids.id == own_ids.id) << "seed " << seed;
+  }
+  sensor::set_mip_level_reuse(true);
+  sensor::set_planes_drawn_last(true);
 }
 
 // The scene cloud of a capsule world: every point of a capsule's cluster lies on the analytic

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <memory>
+#include <random>
 
 #include "cloud/marker_registration.hpp"
 #include "core/error.hpp"
@@ -166,6 +167,37 @@ TEST(Renderer, ReusedMipLevelsRenderTheSameBytesAsGeneratedOnes) {
   std::size_t distinct = 0;
   for (std::size_t i = 3; i < reused.rgb.rgb.size(); i += 3) distinct += reused.rgb.rgb[i] != reused.rgb.rgb[i - 3];
   EXPECT_GT(distinct, 10000u);
+}
+
+// The floor drawn after every other geom: RGB, depth and geom ids are the bytes of the scene's
+// own drawing order, at arm postures across the joint ranges (the arm over the table, in front of
+// the floor, its links crossing the table's edge). The randomised worlds: test_world_gen.cpp.
+TEST(Renderer, PlanesDrawnLastGiveTheSameBytesAsTheScenesOrder) {
+  sim::World world = sim::World::load("scenes/workcell.xml");
+  world.reset();
+  OffscreenRenderer r(world.model(), "kinect", 640, 480);
+  std::mt19937_64 g(11);
+  for (int k = 0; k < 6; ++k) {
+    VecX q(sim::kArmDof);
+    for (int i = 0; i < sim::kArmDof; ++i) {
+      const int j = world.arm().joint[i];
+      q[i] = std::uniform_real_distribution<double>(0.6 * world.model()->jnt_range[2 * j], 0.6 * world.model()->jnt_range[2 * j + 1])(g);
+    }
+    world.set_arm_q(q);
+    RenderedFrame first, last;
+    cloud::LabelImage ids_first, ids_last;
+    set_planes_drawn_last(false);
+    r.render(world.model(), world.data(), first);
+    r.render_segmentation(world.model(), world.data(), ids_first);
+    set_planes_drawn_last(true);
+    r.render(world.model(), world.data(), last);
+    r.render_segmentation(world.model(), world.data(), ids_last);
+    EXPECT_TRUE(last.rgb.rgb == first.rgb.rgb) << "posture " << k;
+    EXPECT_TRUE(last.depth.z_m == first.depth.z_m) << "posture " << k;
+    EXPECT_TRUE(ids_last.id == ids_first.id) << "posture " << k;
+    const int floor = mj_name2id(world.model(), mjOBJ_GEOM, "floor");
+    EXPECT_GT(std::count(ids_last.id.begin(), ids_last.id.end(), floor), 10000) << "the floor is in view";
+  }
 }
 
 TEST(Renderer, MissingCameraIsAnInputError) {
