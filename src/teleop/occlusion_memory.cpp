@@ -39,23 +39,30 @@ void push_point(cloud::PointCloud& c, const Eigen::Vector3f& p_m, std::int32_t l
 
 }  // namespace
 
-// The frame's own points by pixel, before anything is added.
-struct OcclusionMemory::FramePoints {
-  std::vector<Eigen::Vector3f> p_m;   // per pixel: the frame's point (NaN: none)
-  std::vector<std::int32_t> label;    // per pixel: its label (kLabelNone: none)
-  std::vector<std::size_t> point_of;  // per pixel: its index in the cloud (kNone: none)
-  std::vector<bool> keep;             // per point: false to be taken out (points added later are kept)
-  bool any_removed = false;
-
-  FramePoints(const cloud::PointCloud& c, const std::vector<std::uint32_t>& pixel, std::size_t n_pixels)
-      : p_m(n_pixels, Eigen::Vector3f::Constant(NAN)), label(n_pixels, cloud::kLabelNone), point_of(n_pixels, kNone), keep(c.size(), true) {
-    for (std::size_t k = 0; k < pixel.size() && k < c.size(); ++k) {
-      p_m[pixel[k]] = c.p_m[k];
-      point_of[pixel[k]] = k;
-      if (c.has_labels()) label[pixel[k]] = c.label[k];
-    }
+void OcclusionMemory::FramePoints::take(const cloud::PointCloud& c, const std::vector<std::uint32_t>& pixel, std::size_t n_pixels) {
+  if (p_m.size() != n_pixels) {
+    p_m.assign(n_pixels, Eigen::Vector3f::Constant(NAN));
+    label.assign(n_pixels, cloud::kLabelNone);
+    point_of.assign(n_pixels, kNone);
   }
-};
+  keep.assign(c.size(), true);
+  any_removed = false;
+  set = std::min(pixel.size(), c.size());
+  for (std::size_t k = 0; k < set; ++k) {
+    p_m[pixel[k]] = c.p_m[k];
+    point_of[pixel[k]] = k;
+    if (c.has_labels()) label[pixel[k]] = c.label[k];
+  }
+}
+
+void OcclusionMemory::FramePoints::release(const std::vector<std::uint32_t>& pixel) {
+  for (std::size_t k = 0; k < set; ++k) {
+    p_m[pixel[k]] = Eigen::Vector3f::Constant(NAN);
+    point_of[pixel[k]] = kNone;
+    label[pixel[k]] = cloud::kLabelNone;
+  }
+  set = 0;
+}
 
 // Within the arm's outline the frame's reading is the arm's edge's (the median's mix, an edge
 // fill's far side): what the camera saw here without the arm beside it bounds the ray when
@@ -108,7 +115,8 @@ void OcclusionMemory::apply(SceneCloud& f, const std::vector<std::uint32_t>& pix
   }
   std::int32_t target = target_label(f.clusters);
   const bool had_target = target != kNoTarget;
-  FramePoints fp(f.cloud, pixel, N);
+  FramePoints& fp = fp_;
+  fp.take(f.cloud, pixel, N);
   TargetSum sum;  // of the restored target points, for a cluster made here
   for (std::size_t i = 0; i < N; ++i) {
     // Not the target's pixels: the target may move (a press task's plate, which the tool presses
@@ -131,6 +139,7 @@ void OcclusionMemory::apply(SceneCloud& f, const std::vector<std::uint32_t>& pix
     fp.keep.resize(f.cloud.size(), true);
     cloud::keep_points(f.cloud, fp.keep);
   }
+  fp.release(pixel);
   if (!had_target && sum.n > 0) {
     cloud::Cluster& cl = f.clusters.back();
     cl.centroid_m = sum.p_m / static_cast<double>(sum.n);

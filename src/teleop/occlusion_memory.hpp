@@ -32,7 +32,19 @@ class OcclusionMemory {
   std::size_t restored_points() const { return restored_; }  // points added to the last frame
 
  private:
-  struct FramePoints;
+  // The frame's own points by pixel, before anything is added. Kept across frames: set at the
+  // frame's pixels and put back to "none" there afterwards (filling the image's 7 MB of it anew
+  // every frame cost more than the frame's points).
+  struct FramePoints {
+    std::vector<Eigen::Vector3f> p_m;   // per pixel: the frame's point (NaN: none)
+    std::vector<std::int32_t> label;    // per pixel: its label (kLabelNone: none)
+    std::vector<std::size_t> point_of;  // per pixel: its index in the cloud (none: SIZE_MAX)
+    std::vector<bool> keep;             // per point: false to be taken out (points added later are kept)
+    bool any_removed = false;
+    std::size_t set = 0;                // pixel[0 .. set) are set
+    void take(const cloud::PointCloud& c, const std::vector<std::uint32_t>& pixel, std::size_t n_pixels);
+    void release(const std::vector<std::uint32_t>& pixel);
+  };
   struct TargetSum {
     Vec3 p_m = Vec3::Zero();  // base frame, m
     std::size_t n = 0;
@@ -44,6 +56,7 @@ class OcclusionMemory {
   std::vector<float> range_m_;        // per pixel: the last range seen there (+inf: never seen)
   std::vector<std::uint8_t> target_;  // per pixel: the last point seen there was the target's
   std::size_t restored_ = 0;
+  FramePoints fp_;
 };
 
 }  // namespace pcavr::teleop
