@@ -25,7 +25,21 @@ struct Candidates {
   std::vector<float> far_z;       // the farthest depth any line proposed (0: none)
   std::vector<float> near_z;      // the nearest side of any depth edge a line crosses here (0: none)
   std::vector<std::uint8_t> edge;  // 1: some line through the pixel crosses a depth edge
-  explicit Candidates(std::size_t n) : weight(n, 0.0f), weighted_z(n, 0.0f), far_z(n, 0.0f), near_z(n, 0.0f), edge(n, 0) {}
+  // All "none" for n pixels. Only hole pixels are ever proposed for, and the fill visits every
+  // hole pixel once, so it puts each back to "none" there: a thread's next image of the same
+  // size starts clean without filling its 5 MB again.
+  void reset(std::size_t n) {
+    if (weight.size() == n) return;
+    weight.assign(n, 0.0f);
+    weighted_z.assign(n, 0.0f);
+    far_z.assign(n, 0.0f);
+    near_z.assign(n, 0.0f);
+    edge.assign(n, 0);
+  }
+  void clear(std::size_t p) {
+    weight[p] = weighted_z[p] = far_z[p] = near_z[p] = 0.0f;
+    edge[p] = 0;
+  }
   bool any(std::size_t p) const { return edge[p] || weight[p] > 0; }
 };
 
@@ -103,14 +117,13 @@ void scan_line(const Line& line, int max_hole_px, float edge_jump_m, Candidates&
   }
 }
 
-Candidates collect_candidates(const DepthImage& d, const HoleFillSettings& s) {
-  Candidates c(d.z_m.size());
+void collect_candidates(const DepthImage& d, const HoleFillSettings& s, Candidates& c) {
+  c.reset(d.z_m.size());
   const float jump = static_cast<float>(s.edge_jump_m);
   for (int v = 0; v < d.height; ++v)
     scan_line({d.z_m.data(), static_cast<std::size_t>(v) * d.width, 1, d.width}, s.max_hole_px, jump, c);
   for (int u = 0; u < d.width; ++u)
     scan_line({d.z_m.data(), static_cast<std::size_t>(u), d.width, d.height}, s.max_hole_px, jump, c);
-  return c;
 }
 
 // The far-side fill of hole pixel p: the farthest proposal if any line through it crosses an
@@ -160,9 +173,10 @@ HoleFillCounts fill_holes(DepthImage& depth, const HoleFillSettings& s, std::vec
   }
   // Both methods fill the same pixels (those with a small enough hole on a row or column), so
   // their errors compare like for like.
-  const Candidates c = collect_candidates(depth, s);
   const std::vector<float> painted =
       s.method == HoleFillMethod::kInpaint ? inpainted(depth, hole_mask, s) : std::vector<float>{};
+  thread_local Candidates c;  // all "none" between calls (see Candidates::reset); nothing below throws
+  collect_candidates(depth, s, c);
   for (std::size_t p = 0; p < n; ++p) {
     if (!hole_mask.ptr<std::uint8_t>()[p]) continue;
     float z = 0;
@@ -176,6 +190,7 @@ HoleFillCounts fill_holes(DepthImage& depth, const HoleFillSettings& s, std::vec
     // depth edge only up to the nearer side (the true surface may lie anywhere from the near
     // side to the far one: a grazing face, a side the dropout hides).
     if (seen_z) (*seen_z)[p] = !done ? 0.0f : c.edge[p] ? std::min(z, c.near_z[p]) : z;
+    c.clear(p);
   }
   counts.unfilled_px = counts.hole_px - counts.filled_px;
   return counts;
