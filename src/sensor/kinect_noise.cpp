@@ -8,6 +8,7 @@
 
 #include "core/rounding.hpp"
 #include "core/simd.hpp"
+#include "sensor/kinect_pixel_pass.hpp"
 #include "sensor/kinect_quantise.hpp"
 
 #if defined(__SSE2__)
@@ -96,18 +97,29 @@ struct FastRng {
   }
 };
 
-// Four normal deviates and one uniform per call, from two 64-bit draws.
-struct Draws {
-  float n[4];
-  float uniform;
+// A row's draws, two 64-bit numbers per pixel: three normal deviates (lateral u, lateral v,
+// axial) and a uniform k / 2^24 (edge dropouts), k its 24-bit integer.
+struct RowDraws {
+  std::vector<float> n0, n1, n2;
+  std::vector<std::uint32_t> k;
+  explicit RowDraws(std::size_t w) : n0(w), n1(w), n2(w), k(w) {}
+  void draw(FastRng& g, const NormalTable& t) {
+    for (std::size_t u = 0; u < n0.size(); ++u) {
+      const std::uint64_t a = g.next(), b = g.next();
+      n0[u] = t.v[a & 0xFFFF];
+      n1[u] = t.v[(a >> 16) & 0xFFFF];
+      n2[u] = t.v[(a >> 32) & 0xFFFF];
+      k[u] = static_cast<std::uint32_t>(b >> 40);
+    }
+  }
 };
 
-inline Draws draw(FastRng& g, const NormalTable& t) {
-  const std::uint64_t a = g.next(), b = g.next();
-  Draws d;
-  for (int k = 0; k < 4; ++k) d.n[k] = t.v[(a >> (16 * k)) & 0xFFFF];
-  d.uniform = static_cast<float>((b >> 40) * (1.0 / 16777216.0));
-  return d;
+// uniform < p exactly when k < this: uniform = k / 2^24 with integer k < 2^24, so k < p 2^24,
+// and for an integer k that is k < ceil(p 2^24) (the scaling by 2^24 is exact).
+std::uint32_t dropout_below(double p) {
+  if (!(p > 0)) return 0;
+  if (p >= 1) return 1u << 24;
+  return static_cast<std::uint32_t>(std::ceil(p * 16777216.0));
 }
 
 // Axial noise and disparity quantisation of n readings (clean depth z, normal deviate g), as
@@ -220,6 +232,9 @@ NoiseCounts apply_kinect_noise(const cloud::DepthImage& clean, const cloud::Intr
   std::vector<float> ax(static_cast<std::size_t>(W)), by(static_cast<std::size_t>(H));
   for (int u = 0; u < W; ++u) ax[u] = static_cast<float>((u - K.cx_px) / K.fx_px);
   for (int v = 0; v < H; ++v) by[v] = static_cast<float>((v - K.cy_px) / K.fy_px);
+  const std::uint32_t drop_below = dropout_below(s.edge_dropout_prob);
+  static const detail::PixelPassFn pixel_pass_avx512 = detail::pixel_pass_avx512();
+  const detail::PixelPassParams lanes{clean.z_m.data(), W, H, zmin, zmax, edge, lat, cos2_grazing, drop_below, ax.data(), by.data()};
   // Rows v0, v0 + step, ... into `total`. Each row has its own generator stream (seed, row), so
   // the result does not depend on how rows are split between threads; interleaved rows share the
   // work evenly (the table fills the lower half of the image, the far walls the upper).
@@ -230,18 +245,29 @@ NoiseCounts apply_kinect_noise(const cloud::DepthImage& clean, const cloud::Intr
   // pixels (the first pass's branches kept the processor from it). Same operations, same result.
   std::vector<std::uint32_t> at(static_cast<std::size_t>(W)), src(static_cast<std::size_t>(W));  // output pixel, its clean pixel
   std::vector<float> zr(static_cast<std::size_t>(W)), gr(static_cast<std::size_t>(W)), zq(static_cast<std::size_t>(W));  // clean z, deviate, noisy z
+  RowDraws d(static_cast<std::size_t>(W));
   for (int v = v0; v < H; v += step) {
     std::size_t kept = 0;
     FastRng g(mix_seed(seed, static_cast<std::uint64_t>(v)));
-    for (int u = 0; u < W; ++u) {
-      const Draws d = draw(g, table);  // drawn for every pixel so the stream does not depend on content
+    d.draw(g, table);  // drawn for every pixel so the stream does not depend on content
+    int u = 0;
+    if (wide && pixel_pass_avx512) {
+      detail::PixelPassCounts pc;
+      u = pixel_pass_avx512(lanes, v, {d.n0.data(), d.n1.data(), d.n2.data(), d.k.data()}, at.data(), src.data(), zr.data(),
+                            gr.data(), kept, pc);
+      c.valid_in += pc.valid_in;
+      c.out_of_range += pc.out_of_range;
+      c.edge_dropouts += pc.edge_dropouts;
+      c.grazing_dropouts += pc.grazing_dropouts;
+    }
+    for (; u < W; ++u) {  // the scalar pass: the reference of the lanes, and the row's rest
       const std::size_t i = static_cast<std::size_t>(v) * W + u;
       const float zc = clean.z_m[i];
       if (!(std::isfinite(zc) && zc > 0)) continue;
       ++c.valid_in;
       // Lateral noise: the reading comes from a jittered pixel (nearest neighbour).
-      const int us = std::clamp(u + nearbyint_to_int(lat * d.n[0]), 0, W - 1);
-      const int vs = std::clamp(v + nearbyint_to_int(lat * d.n[1]), 0, H - 1);
+      const int us = std::clamp(u + nearbyint_to_int(lat * d.n0[u]), 0, W - 1);
+      const int vs = std::clamp(v + nearbyint_to_int(lat * d.n1[u]), 0, H - 1);
       const float z = Z(us, vs);
       if (!(std::isfinite(z) && z > 0)) continue;
       if (!in_range(z)) {
@@ -253,7 +279,7 @@ NoiseCounts apply_kinect_noise(const cloud::DepthImage& clean, const cloud::Intr
         const float zl = Z(us - 1, vs), zr = Z(us + 1, vs), zu = Z(us, vs - 1), zd = Z(us, vs + 1);
         const bool is_edge = std::abs(zl - z) > edge || std::abs(zr - z) > edge || std::abs(zu - z) > edge ||
                              std::abs(zd - z) > edge;
-        if (is_edge && d.uniform < s.edge_dropout_prob) {
+        if (is_edge && d.k[u] < drop_below) {
           ++c.edge_dropouts;
           continue;
         }
@@ -276,7 +302,7 @@ NoiseCounts apply_kinect_noise(const cloud::DepthImage& clean, const cloud::Intr
       at[kept] = static_cast<std::uint32_t>(i);
       src[kept] = static_cast<std::uint32_t>(static_cast<std::size_t>(vs) * W + us);
       zr[kept] = z;
-      gr[kept++] = d.n[2];
+      gr[kept++] = d.n2[u];
     }
     // Axial noise, then disparity quantisation. sigma_z(z) was measured on quantised Kinect
     // output, so the Gaussian part is sigma_g^2 = sigma_z^2 - step^2/12 and the total matches.

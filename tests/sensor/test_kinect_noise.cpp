@@ -12,6 +12,7 @@
 #include "core/simd.hpp"
 #include "sensor/kinect_noise.hpp"
 #include "sensor/renderer.hpp"
+#include "sim/world.hpp"
 #include "core/error.hpp"
 
 namespace pcavr::sensor {
@@ -190,6 +191,56 @@ TEST(KinectNoise, Avx512LanesGiveTheSameBitsAsSse2) {
     ASSERT_EQ(a.z_m.size(), b.z_m.size());
     EXPECT_EQ(std::memcmp(a.z_m.data(), b.z_m.data(), a.z_m.size() * sizeof(float)), 0);
     EXPECT_GT(std::count_if(a.z_m.begin(), a.z_m.end(), [](float z) { return z > 0; }), 10000);
+  }
+}
+
+// The pixel pass in AVX-512 lanes against the scalar pass on a rendered frame of the work cell
+// (table, obstacles, arm, floor: edges and grazing faces), with NaN and inf readings put in and
+// an image width that leaves a tail of 9 pixels per row to the scalar loop: the same readings,
+// the same source pixels, the same counts, under the shipped settings and harsher ones.
+TEST(KinectNoise, PixelPassLanesKeepTheScalarPassesPixelsSourcesAndCounts) {
+  if (cpu_simd_level() != SimdLevel::kAvx512) GTEST_SKIP() << "no AVX-512 on this CPU";
+  sim::World world = sim::World::load("scenes/workcell.xml");
+  world.reset();
+  mj_forward(world.model(), world.data());
+  OffscreenRenderer r(world.model(), "kinect", 640, 480);
+  RenderedFrame f;
+  r.render(world.model(), world.data(), f);
+  const int W = 633, H = 480;  // 39 blocks of 16 and 9 left per row
+  cloud::DepthImage clean;
+  clean.width = W;
+  clean.height = H;
+  for (int v = 0; v < H; ++v)
+    for (int u = 0; u < W; ++u) clean.z_m.push_back(f.depth.at(u, v));
+  for (std::size_t i = 0; i < clean.z_m.size(); i += 211) clean.z_m[i] = NAN;
+  for (std::size_t i = 5; i < clean.z_m.size(); i += 389) clean.z_m[i] = HUGE_VALF;
+  const cloud::Intrinsics K{W, H, 579.4, 579.4, 316.0, 239.5};
+  KinectNoiseSettings harsh;
+  harsh.lateral_sigma_px = 2.5;
+  harsh.edge_dropout_prob = 0.37;
+  harsh.edge_jump_m = 0.01;
+  harsh.grazing_deg = 55.0;
+  for (const KinectNoiseSettings& s : {KinectNoiseSettings{}, harsh}) {
+    cloud::DepthImage a, b;
+    std::vector<std::int32_t> src_a, src_b;
+    Rng r1 = make_rng(9), r2 = make_rng(9);
+    set_kinect_noise_wide_lanes(true);
+    const NoiseCounts ca = apply_kinect_noise(clean, K, s, r1, a, &src_a);
+    set_kinect_noise_wide_lanes(false);
+    const NoiseCounts cb = apply_kinect_noise(clean, K, s, r2, b, &src_b);
+    set_kinect_noise_wide_lanes(true);
+    EXPECT_EQ(std::memcmp(a.z_m.data(), b.z_m.data(), a.z_m.size() * sizeof(float)), 0);
+    EXPECT_TRUE(src_a == src_b);
+    EXPECT_EQ(ca.valid_in, cb.valid_in);
+    EXPECT_EQ(ca.out_of_range, cb.out_of_range);
+    EXPECT_EQ(ca.edge_dropouts, cb.edge_dropouts);
+    EXPECT_EQ(ca.grazing_dropouts, cb.grazing_dropouts);
+    EXPECT_EQ(ca.valid_out, cb.valid_out);
+    // Every test of the pass is exercised.
+    EXPECT_GT(ca.edge_dropouts, 100u);
+    EXPECT_GT(ca.grazing_dropouts, 100u);
+    EXPECT_GT(ca.out_of_range, 100u);
+    EXPECT_GT(ca.valid_out, 100000u);
   }
 }
 
