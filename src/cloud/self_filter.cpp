@@ -12,6 +12,23 @@ bool inside(const Primitive& s, const Eigen::Vector3d& p_base_m) {
   return inside_shape_frame(s, s.T_base_shape.inverse() * p_base_m);
 }
 
+namespace {
+
+// std::hypot(x, y) <= r, without the libm call away from the boundary: x^2 + y^2 is within a few
+// ulps of the exact square (hypot within one ulp of the exact root), so outside a relative band
+// of 1e-12 around r^2 both decide alike; inside the band, and for values whose squares could
+// overflow or underflow, hypot decides.
+bool within_radius(double x, double y, double r) {
+  const double s = x * x + y * y, r2 = r * r;
+  if (r > 0 && s > 1e-300 && s < 1e300 && r2 > 1e-300 && r2 < 1e300) {
+    if (s < r2 * (1 - 1e-12)) return true;
+    if (s > r2 * (1 + 1e-12)) return false;
+  }
+  return std::hypot(x, y) <= r;
+}
+
+}  // namespace
+
 bool inside_shape_frame(const Primitive& s, const Eigen::Vector3d& q) {
   const double pad = s.padding_m;
   switch (s.type) {
@@ -24,7 +41,7 @@ bool inside_shape_frame(const Primitive& s, const Eigen::Vector3d& q) {
     case Primitive::Type::kCylinder: {
       // Padded cylinder approximated by the Minkowski sum's bounding cylinder (rounded edges not
       // modelled: slightly conservative at the rims).
-      return std::hypot(q.x(), q.y()) <= s.size.x() + pad && std::abs(q.z()) <= s.size.y() + pad;
+      return within_radius(q.x(), q.y(), s.size.x() + pad) && std::abs(q.z()) <= s.size.y() + pad;
     }
     case Primitive::Type::kBox:
       return (q.cwiseAbs() - s.size).maxCoeff() <= pad;

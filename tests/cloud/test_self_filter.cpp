@@ -1,6 +1,7 @@
 // Self-filter: padded primitives against analytic inside tests; the id-based filter.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 
 #include "cloud/self_filter.hpp"
@@ -33,6 +34,29 @@ TEST(SelfFilter, PaddedPrimitivesContainExactlyTheirInflatedVolume) {
   EXPECT_TRUE(inside(cyl, {0.049, 0, 0.099}));
   EXPECT_FALSE(inside(cyl, {0.051, 0, 0}));
   EXPECT_FALSE(inside(cyl, {0, 0, 0.101}));
+}
+
+// The padded cylinder's radial test decides as std::hypot does, at points a few ulps to a
+// millionth of the radius either side of its surface and far from it.
+TEST(SelfFilter, CylinderRadialTestDecidesAsHypotDoesAtItsSurface) {
+  Primitive c;
+  c.type = Primitive::Type::kCylinder;
+  c.size = Eigen::Vector3d(0.045, 0.1, 0);
+  c.padding_m = 0.02;
+  const double r = c.size.x() + c.padding_m;
+  std::mt19937_64 g(5);
+  std::uniform_real_distribution<double> angle(0, 2 * M_PI), z(-0.1, 0.1), e(-18, -1);
+  int in = 0, out = 0;
+  for (int k = 0; k < 400000; ++k) {
+    const double a = angle(g), rel = (k % 2 ? 1 : -1) * std::pow(10.0, e(g));
+    const double rho = k % 7 == 0 ? r : r * (1 + rel);
+    const Eigen::Vector3d q(rho * std::cos(a), rho * std::sin(a), z(g));
+    const bool expect = std::hypot(q.x(), q.y()) <= r && std::abs(q.z()) <= c.size.y() + c.padding_m;
+    ASSERT_EQ(inside_shape_frame(c, q), expect) << q.transpose() << " rel " << rel;
+    (expect ? in : out) += 1;
+  }
+  EXPECT_GT(in, 100000);
+  EXPECT_GT(out, 100000);
 }
 
 TEST(SelfFilter, ModelFilterRemovesThePointsInsideAndKeepsColoursAligned) {
