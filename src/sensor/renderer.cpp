@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstdlib>
+#include <mutex>
 #include <vector>
 
 #include "core/error.hpp"
@@ -21,7 +23,17 @@ namespace pcavr::sensor {
 
 namespace {
 std::atomic<bool> planes_last{true};
+
+// llvmpipe rasterises on the thread that draws unless LP_NUM_THREADS says otherwise (read once,
+// when the process's first context is made). Its own rasteriser threads cost about 2 CPU-ms of
+// hand-offs per 640 x 480 render on this machine, and the frames' parallelism already comes from
+// the frames in flight and the worker processes. A value set by the user is kept (2 gives back
+// llvmpipe's default on two cores).
+void rasterise_on_drawing_thread() {
+  static std::once_flag once;
+  std::call_once(once, [] { ::setenv("LP_NUM_THREADS", "0", 0); });
 }
+}  // namespace
 
 struct OffscreenRenderer::Gl {
   OSMesaContext ctx = nullptr;
@@ -42,6 +54,7 @@ OffscreenRenderer::OffscreenRenderer(const mjModel* m, const std::string& camera
     throw InputError("scene's <visual><global offwidth offheight> (" + std::to_string(m->vis.global.offwidth) + "x" +
                      std::to_string(m->vis.global.offheight) + ") is smaller than the image " + std::to_string(width) +
                      "x" + std::to_string(height));
+  rasterise_on_drawing_thread();
   gl_->ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, nullptr);
   if (!gl_->ctx) throw RuntimeError("OSMesaCreateContextExt failed: no offscreen rendering context");
   gl_->buffer.resize(static_cast<std::size_t>(width) * height * 4);
