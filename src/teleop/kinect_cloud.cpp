@@ -16,6 +16,7 @@ KinectCloud::KinectCloud(const sim::World& world, const std::string& settings_ya
     Worker w;
     w.snapshot = std::make_unique<sim::World>(world.clone());
     w.pipeline = std::make_unique<sensor::FramePipeline>(*w.snapshot, s);
+    w.result = std::make_unique<sensor::FrameResult>();
     if (concurrent_) w.thread = std::make_unique<WorkerThread>();
     workers_.push_back(std::move(w));
   }
@@ -80,7 +81,7 @@ std::string KinectCloud::capture(sim::World& world, const Vec3& goal, SceneCloud
 
 KinectCloud::Frame KinectCloud::process(Worker& w, std::uint64_t frame_seed, const Vec3& goal,
                                         const sensor::FrameFaults& faults) {
-  sensor::FrameResult frame;
+  sensor::FrameResult& frame = *w.result;
   Rng rng = make_rng(frame_seed);
   const bool any = faults.depth != sensor::FrameFaults::Depth::kNone || faults.marker_hidden;
   w.pipeline->process(*w.snapshot, rng, frame, any ? &faults : nullptr);

@@ -25,6 +25,7 @@
 
 namespace pcavr::sensor {
 class FramePipeline;
+struct FrameResult;
 }
 
 namespace pcavr::teleop {
@@ -71,6 +72,9 @@ class KinectCloud {
   struct Worker {
     std::unique_ptr<sim::World> snapshot;  // the worker's copy of the world
     std::unique_ptr<sensor::FramePipeline> pipeline;
+    // Reused frame after frame: the images it keeps are allocated once (what the loop takes, the
+    // cloud, clusters, view and pixels, is moved out).
+    std::unique_ptr<sensor::FrameResult> result;
     std::unique_ptr<WorkerThread> thread;  // concurrent: the thread its frames run on
   };
   Frame process(Worker& w, std::uint64_t frame_seed, const Vec3& goal_base_m, const sensor::FrameFaults& faults);
