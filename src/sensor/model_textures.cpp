@@ -8,7 +8,10 @@
 #include <deque>
 #include <memory>
 #include <mutex>
+#include <string>
 #include <vector>
+
+#include "core/error.hpp"
 
 namespace pcavr::sensor {
 
@@ -97,6 +100,8 @@ bool mip_level_reuse() { return reuse; }
 long textures_uploaded_from_reused_levels() { return reused_uploads; }
 
 void upload_model_textures(const mjModel* m, mjrContext* con) {
+  if (m->ntex > mjMAXTEXTURE)  // mjr_makeContext's own limit: con->texture has mjMAXTEXTURE names
+    throw InputError("model has " + std::to_string(m->ntex) + " textures; MuJoCo renders at most " + std::to_string(mjMAXTEXTURE));
   con->ntexture = m->ntex;
   if (m->ntex <= 0) return;
   glGenTextures(m->ntex, con->texture);

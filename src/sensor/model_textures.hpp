@@ -10,7 +10,8 @@ namespace pcavr::sensor {
 
 // Uploads every texture of `m` into `con` (whose GL context is current and which was made from a
 // copy of `m` with ntex = 0), setting con->ntexture, textureType and texture[] as
-// mjr_makeContext would. Cube and skybox textures go through mjr_uploadTexture.
+// mjr_makeContext would. Cube and skybox textures go through mjr_uploadTexture. More than
+// mjMAXTEXTURE textures is an InputError (mjr_makeContext's limit).
 void upload_model_textures(const mjModel* m, mjrContext* con);
 
 // Off: every upload generates its mip levels (mjr_uploadTexture); for A/B runs and tests.

@@ -54,6 +54,8 @@ OffscreenRenderer::OffscreenRenderer(const mjModel* m, const std::string& camera
     throw InputError("scene's <visual><global offwidth offheight> (" + std::to_string(m->vis.global.offwidth) + "x" +
                      std::to_string(m->vis.global.offheight) + ") is smaller than the image " + std::to_string(width) +
                      "x" + std::to_string(height));
+  if (m->ntex > mjMAXTEXTURE)
+    throw InputError("scene has " + std::to_string(m->ntex) + " textures; MuJoCo renders at most " + std::to_string(mjMAXTEXTURE));
   rasterise_on_drawing_thread();
   gl_->ctx = OSMesaCreateContextExt(OSMESA_RGBA, 24, 8, 0, nullptr);
   if (!gl_->ctx) throw RuntimeError("OSMesaCreateContextExt failed: no offscreen rendering context");

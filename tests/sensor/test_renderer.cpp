@@ -1,10 +1,15 @@
 // Offscreen renderer: depth against mj_ray, intrinsics from fovy, segmentation ids, camera pose.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <cmath>
 
 #include <algorithm>
 #include <memory>
+#include <string>
+#include <fstream>
+#include <filesystem>
 #include <random>
 
 #include "cloud/marker_registration.hpp"
@@ -204,6 +209,29 @@ TEST(Renderer, MissingCameraIsAnInputError) {
   sim::World w = sim::World::load("scenes/workcell.xml");
   EXPECT_THROW(OffscreenRenderer(w.model(), "no_such_camera", 640, 480), InputError);
   EXPECT_THROW(OffscreenRenderer(w.model(), "kinect", 1280, 960), InputError);  // beyond offwidth
+}
+
+// More textures than MuJoCo's render context holds: an InputError naming the count, before any
+// GL context is made (the renderer uploads the textures itself).
+TEST(Renderer, MoreTexturesThanMuJoCoRendersIsAnInputError) {
+  std::string xml = "<mujoco><visual><global offwidth=\"64\" offheight=\"48\"/></visual><asset>";
+  for (int i = 0; i <= mjMAXTEXTURE; ++i)
+    xml += "<texture name=\"t" + std::to_string(i) + "\" type=\"2d\" builtin=\"flat\" rgb1=\"1 0 0\" width=\"2\" height=\"2\"/>";
+  xml += "</asset><worldbody><camera name=\"c\" pos=\"0 0 1\"/><geom type=\"sphere\" size=\"0.1\"/></worldbody></mujoco>";
+  const std::filesystem::path f = std::filesystem::temp_directory_path() / ("pcavr_textures_" + std::to_string(::getpid()) + ".xml");
+  std::ofstream(f) << xml;
+  char err[1000] = "";
+  mjModel* m = mj_loadXML(f.string().c_str(), nullptr, err, sizeof(err));
+  std::filesystem::remove(f);
+  ASSERT_NE(m, nullptr) << err;
+  ASSERT_GT(m->ntex, mjMAXTEXTURE);
+  try {
+    OffscreenRenderer r(m, "c", 64, 48);
+    ADD_FAILURE() << "no InputError";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(std::to_string(m->ntex) + " textures"), std::string::npos) << e.what();
+  }
+  mj_deleteModel(m);
 }
 
 }  // namespace
