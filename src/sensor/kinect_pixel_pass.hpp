@@ -13,7 +13,7 @@ struct PixelPassParams {
   const float* clean;  // the clean depth image, W x H
   int W, H;
   float zmin, zmax, edge, lat, cos2_grazing;
-  // d.uniform < edge_dropout_prob exactly when the uniform's 24-bit integer is below this.
+  // The edge dropout's uniform k / 2^24 is below its probability exactly when k is below this.
   std::uint32_t dropout_below;
   const float* ax;  // per column: (u - cx) / fx
   const float* by;  // per row: (v - cy) / fy

@@ -8,20 +8,20 @@
 #include <deque>
 #include <memory>
 #include <mutex>
-#include <string>
 #include <vector>
-
-#include "core/error.hpp"
 
 namespace pcavr::sensor {
 
 namespace {
 
+// A texture's levels as GL generated them, level 0 first. Level 0 read back is the model's own
+// bytes (RGB8 is stored as given), and it is the key a model's texture is compared with.
 struct MipLevels {
-  int width = 0, height = 0;
-  std::vector<unsigned char> base;  // the model's RGB bytes (level 0): the key
-  std::vector<std::vector<unsigned char>> level;  // RGB, rows packed (alignment 1), level 0 first
-  std::vector<int> level_w, level_h;
+  struct Level {
+    int w = 0, h = 0;
+    std::vector<unsigned char> rgb;  // rows packed (alignment 1)
+  };
+  std::vector<Level> level;
 };
 
 std::atomic<bool> reuse{true};
@@ -34,12 +34,15 @@ std::deque<std::shared_ptr<const MipLevels>> cache;
 std::shared_ptr<const MipLevels> find(int w, int h, const unsigned char* rgb) {
   const std::lock_guard<std::mutex> lock(cache_mutex);
   const std::size_t n = static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * 3;
-  for (const auto& e : cache)
-    if (e->width == w && e->height == h && std::memcmp(e->base.data(), rgb, n) == 0) return e;
+  for (const auto& e : cache) {
+    const MipLevels::Level& base = e->level.front();
+    if (base.w == w && base.h == h && std::memcmp(base.rgb.data(), rgb, n) == 0) return e;
+  }
   return nullptr;
 }
 
 void keep(std::shared_ptr<const MipLevels> e) {
+  if (e->level.empty()) return;  // GL reported no level: nothing to reuse
   const std::lock_guard<std::mutex> lock(cache_mutex);
   cache.push_back(std::move(e));
   if (cache.size() > kCacheEntries) cache.pop_front();
@@ -60,11 +63,8 @@ void set_2d_state() {
 }
 
 // The levels GL generated for the bound 2-D texture.
-std::shared_ptr<const MipLevels> read_levels(int w, int h, const unsigned char* rgb) {
+std::shared_ptr<const MipLevels> read_levels() {
   auto e = std::make_shared<MipLevels>();
-  e->width = w;
-  e->height = h;
-  e->base.assign(rgb, rgb + static_cast<std::size_t>(w) * static_cast<std::size_t>(h) * 3);
   GLint pack = 4;
   glGetIntegerv(GL_PACK_ALIGNMENT, &pack);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
@@ -73,11 +73,9 @@ std::shared_ptr<const MipLevels> read_levels(int w, int h, const unsigned char* 
     glGetTexLevelParameteriv(GL_TEXTURE_2D, l, GL_TEXTURE_WIDTH, &lw);
     glGetTexLevelParameteriv(GL_TEXTURE_2D, l, GL_TEXTURE_HEIGHT, &lh);
     if (lw <= 0 || lh <= 0) break;
-    std::vector<unsigned char> px(static_cast<std::size_t>(lw) * static_cast<std::size_t>(lh) * 3);
-    glGetTexImage(GL_TEXTURE_2D, l, GL_RGB, GL_UNSIGNED_BYTE, px.data());
-    e->level.push_back(std::move(px));
-    e->level_w.push_back(lw);
-    e->level_h.push_back(lh);
+    MipLevels::Level lv{lw, lh, std::vector<unsigned char>(static_cast<std::size_t>(lw) * static_cast<std::size_t>(lh) * 3)};
+    glGetTexImage(GL_TEXTURE_2D, l, GL_RGB, GL_UNSIGNED_BYTE, lv.rgb.data());
+    e->level.push_back(std::move(lv));
   }
   glPixelStorei(GL_PACK_ALIGNMENT, pack);
   return e;
@@ -88,20 +86,17 @@ void upload_levels(const MipLevels& e) {
   glGetIntegerv(GL_UNPACK_ALIGNMENT, &unpack);
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
   for (std::size_t l = 0; l < e.level.size(); ++l)
-    glTexImage2D(GL_TEXTURE_2D, static_cast<GLint>(l), GL_RGB, e.level_w[l], e.level_h[l], 0, GL_RGB, GL_UNSIGNED_BYTE,
-                 e.level[l].data());
+    glTexImage2D(GL_TEXTURE_2D, static_cast<GLint>(l), GL_RGB, e.level[l].w, e.level[l].h, 0, GL_RGB, GL_UNSIGNED_BYTE,
+                 e.level[l].rgb.data());
   glPixelStorei(GL_UNPACK_ALIGNMENT, unpack);
 }
 
 }  // namespace
 
 void set_mip_level_reuse(bool on) { reuse = on; }
-bool mip_level_reuse() { return reuse; }
 long textures_uploaded_from_reused_levels() { return reused_uploads; }
 
 void upload_model_textures(const mjModel* m, mjrContext* con) {
-  if (m->ntex > mjMAXTEXTURE)  // mjr_makeContext's own limit: con->texture has mjMAXTEXTURE names
-    throw InputError("model has " + std::to_string(m->ntex) + " textures; MuJoCo renders at most " + std::to_string(mjMAXTEXTURE));
   con->ntexture = m->ntex;
   if (m->ntex <= 0) return;
   glGenTextures(m->ntex, con->texture);
@@ -114,7 +109,7 @@ void upload_model_textures(const mjModel* m, mjrContext* con) {
       mjr_uploadTexture(m, con, i);  // MuJoCo's own: level 0, then glGenerateMipmap
       if (m->tex_type[i] == mjTEXTURE_2D && reuse) {
         glBindTexture(GL_TEXTURE_2D, con->texture[i]);
-        keep(read_levels(w, h, rgb));
+        keep(read_levels());
       }
       continue;
     }

@@ -10,13 +10,12 @@ namespace pcavr::sensor {
 
 // Uploads every texture of `m` into `con` (whose GL context is current and which was made from a
 // copy of `m` with ntex = 0), setting con->ntexture, textureType and texture[] as
-// mjr_makeContext would. Cube and skybox textures go through mjr_uploadTexture. More than
-// mjMAXTEXTURE textures is an InputError (mjr_makeContext's limit).
+// mjr_makeContext would. Cube and skybox textures go through mjr_uploadTexture. The model has at
+// most mjMAXTEXTURE textures (mjr_makeContext's limit; OffscreenRenderer checks it first).
 void upload_model_textures(const mjModel* m, mjrContext* con);
 
 // Off: every upload generates its mip levels (mjr_uploadTexture); for A/B runs and tests.
 void set_mip_level_reuse(bool on);
-bool mip_level_reuse();
 // How many textures this process uploaded from reused levels (for tests and reports).
 long textures_uploaded_from_reused_levels();
 
