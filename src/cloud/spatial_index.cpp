@@ -8,7 +8,9 @@
 #include <cmath>
 #include <limits>
 
+#include "cloud/index_pass.hpp"
 #include "core/error.hpp"
+#include "core/simd.hpp"
 
 #if defined(__SSE2__)
 #include <emmintrin.h>
@@ -57,6 +59,16 @@ namespace {
 
 inline std::uint64_t hash_key(std::uint64_t k) { return k * 0x9E3779B97F4A7C15ull; }
 
+// The per-point passes of the fastest build this CPU runs.
+const detail::IndexPassFns& index_pass() {
+  static const detail::IndexPassFns f = [] {
+    const detail::IndexPassFns wide = detail::index_pass_avx512();
+    return wide.keys && cpu_simd_level() >= SimdLevel::kAvx512 ? wide : detail::index_pass_baseline();
+  }();
+  return f;
+}
+static_assert(sizeof(Eigen::Vector3f) == 3 * sizeof(float), "points are handed to the passes as packed floats");
+
 class VoxelHashIndex final : public SpatialIndex {
  public:
   explicit VoxelHashIndex(double cell_m)
@@ -67,36 +79,31 @@ class VoxelHashIndex final : public SpatialIndex {
   IndexBuildStats build(const std::vector<Eigen::Vector3f>& p_m, const std::vector<std::uint8_t>& slot) override {
     IndexBuildStats st;
     const std::size_t n_in = p_m.size();
-    const bool slots = !slot.empty();
+    const float* P = n_in ? p_m.data()->data() : nullptr;
+    const std::uint8_t* S = slot.empty() ? nullptr : slot.data();
     // Pass 1: bounds of the finite points (the grid origin) and the slots in use, which fix the
     // per-cell run layout (cell-major, slot-minor).
-    Eigen::Vector3f lo = Eigen::Vector3f::Constant(std::numeric_limits<float>::max());
-    Eigen::Vector3f hi = -lo;
-    std::size_t finite = 0;
-    int max_slot = 0;
-    for (std::size_t i = 0; i < n_in; ++i) {
-      const Eigen::Vector3f& p = p_m[i];
-      if (!std::isfinite(p.x()) || !std::isfinite(p.y()) || !std::isfinite(p.z())) continue;
-      lo = lo.cwiseMin(p);
-      hi = hi.cwiseMax(p);
-      ++finite;
-      if (slots && slot[i] < kMaxSlots) max_slot = std::max<int>(max_slot, slot[i]);
-    }
+    detail::CloudBounds bounds;
+    index_pass().bounds(P, S, kMaxSlots, n_in, bounds);
+    const std::size_t finite = bounds.finite;
+    const Eigen::Vector3f lo(bounds.lo[0], bounds.lo[1], bounds.lo[2]), hi(bounds.hi[0], bounds.hi[1], bounds.hi[2]);
     st.dropped = n_in - finite;
     origin_ = finite ? lo : Eigen::Vector3f::Zero();
-    n_slots_ = max_slot + 1;
+    n_slots_ = bounds.max_slot + 1;
 
-    // Pass 2: cell of every point through an open-addressing table of occupied cells (sized from
-    // the point count, grown if crowded), counting points per (cell, slot) run. Neighbouring
-    // points of an organised cloud mostly share a cell, so the last lookup is cached.
+    // Pass 2: the cell of every segment (consecutive points of one (cell, slot) run: on an
+    // organised cloud, a piece of a pixel row) through an open-addressing table of occupied cells
+    // (sized from the point count, grown if crowded), counting points per run.
     // A cloud of bounded extent (a work cell: about 100k cells of 2 cm) gets a dense cell table,
     // one load per lookup; a sprawling one (a raw far-range capture) the hash table. The dense
     // table is taken only while it has at most 4 cells per point (and 2^21 in all), so clearing
     // it never costs more than the points do: no part of the build grows with the bounding box.
     dense_ = false;
     if (finite) {
-      const std::uint64_t k = key_of(hi);
-      nx_ = static_cast<long>(k >> 42) + 1, ny_ = static_cast<long>(k >> 21 & kMaxCoord) + 1, nz_ = static_cast<long>(k & kMaxCoord) + 1;
+      std::uint64_t k, start, cont;
+      index_pass().keys(hi.data(), nullptr, kMaxSlots, 1, origin_.data(), inv_cell_, &k, &start, &cont);
+      nx_ = static_cast<long>(k >> 2 * detail::kKeyBits) + 1, ny_ = static_cast<long>(k >> detail::kKeyBits & kMaxCoord) + 1;
+      nz_ = static_cast<long>(k & kMaxCoord) + 1;
       const double cells = static_cast<double>(nx_) * ny_ * nz_;
       dense_ = cells <= kDenseMaxCells && cells <= 4.0 * static_cast<double>(finite) + 4096.0;
     }
@@ -107,11 +114,11 @@ class VoxelHashIndex final : public SpatialIndex {
       while (cap < finite / 8) cap <<= 1;
       reset_table(cap);
     }
-    cell_of_.resize(n_in);
     n_cells_ = 0;
     cell_key_.clear();
     run_begin_.clear();
     run_begin_.push_back(0);
+    segments_.clear();
     // Besides the last cell, a small direct-mapped table of recently seen cells (it stays in L1):
     // an organised cloud's next row comes back to the cells of the row before. Cells get their
     // ids in the order they are first seen either way.
@@ -121,31 +128,35 @@ class VoxelHashIndex final : public SpatialIndex {
     std::uint64_t last_key = kEmptyKey;
     std::uint32_t last_cell = kNone;
     const std::uint32_t slots_per_cell = static_cast<std::uint32_t>(n_slots_);
-    const Eigen::Vector3f* P = p_m.data();
-    const std::uint8_t* S = slots ? slot.data() : nullptr;
-    std::uint32_t* cell_of = cell_of_.data();
-    for (std::size_t i = 0; i < n_in; ++i) {
-      const Eigen::Vector3f& p = P[i];
-      const std::uint8_t s = S ? S[i] : 0;
-      if (s >= kMaxSlots || !std::isfinite(p.x()) || !std::isfinite(p.y()) || !std::isfinite(p.z())) {
-        cell_of[i] = kNone;
-        continue;
-      }
-      const std::uint64_t key = key_of(p);
-      if (key != last_key) {
-        last_key = key;
-        const std::size_t r = static_cast<std::size_t>(hash_key(key) >> (64 - kRecentBits));
-        if (recent_key[r] == key) {
-          last_cell = recent_cell[r];
-        } else {
-          last_cell = find_or_insert(key);
-          recent_key[r] = key, recent_cell[r] = last_cell;
-          if (run_begin_.size() < n_cells_ * n_slots_ + 1) run_begin_.resize(n_cells_ * n_slots_ + 1, 0);
+    // The keys come a block at a time from the vector pass (the block stays in L1), with the
+    // points that start a segment (consecutive points of one run) and those that continue one:
+    // a cell is looked up once per segment, not per point.
+    constexpr std::size_t kBlock = 512;
+    std::uint64_t keys[kBlock], starts[kBlock / 64], cont[kBlock / 64];
+    for (std::size_t i0 = 0; i0 < n_in; i0 += kBlock) {
+      const std::size_t nb = std::min(kBlock, n_in - i0);
+      index_pass().keys(P + 3 * i0, S ? S + i0 : nullptr, kMaxSlots, nb, origin_.data(), inv_cell_, keys, starts, cont);
+      for (std::size_t w = 0; w < (nb + 63) / 64; ++w) {
+        for (std::uint64_t m = starts[w]; m; m &= m - 1) {
+          const std::size_t a = 64 * w + static_cast<std::size_t>(__builtin_ctzll(m));
+          const std::size_t b = segment_end(cont, a, nb);
+          const std::uint64_t key = keys[a];
+          if (key != last_key) {
+            last_key = key;
+            const std::size_t r = static_cast<std::size_t>(hash_key(key) >> (64 - kRecentBits));
+            if (recent_key[r] == key) {
+              last_cell = recent_cell[r];
+            } else {
+              last_cell = find_or_insert(key);
+              recent_key[r] = key, recent_cell[r] = last_cell;
+              if (run_begin_.size() < n_cells_ * n_slots_ + 1) run_begin_.resize(n_cells_ * n_slots_ + 1, 0);
+            }
+          }
+          const std::uint32_t run = last_cell * slots_per_cell + (S ? S[i0 + a] : 0u);
+          run_begin_[run + 1] += static_cast<std::uint32_t>(b - a);
+          segments_.push_back({static_cast<std::uint32_t>(i0 + a), static_cast<std::uint32_t>(b - a), run});
         }
       }
-      const std::uint32_t run = last_cell * slots_per_cell + s;
-      cell_of[i] = run;
-      ++run_begin_[run + 1];
     }
     // Pass 3: prefix sums (and each run's first group, for pass 4) and the scatter into
     // cell-sorted SoA arrays.
@@ -166,20 +177,8 @@ class VoxelHashIndex final : public SpatialIndex {
     idx_.resize(n);
     fill_.assign(run_begin_.begin(), run_begin_.end() - 1);
     {
-      float* X = x_.data();
-      float* Y = y_.data();
-      float* Z = z_.data();
-      std::uint32_t* I = idx_.data();
-      std::uint32_t* fill = fill_.data();
-      for (std::size_t i = 0; i < n_in; ++i) {
-        const std::uint32_t run = cell_of[i];
-        if (run == kNone) continue;
-        const std::uint32_t at = fill[run]++;
-        X[at] = P[i].x();
-        Y[at] = P[i].y();
-        Z[at] = P[i].z();
-        I[at] = static_cast<std::uint32_t>(i);
-      }
+      float* xyz[3] = {x_.data(), y_.data(), z_.data()};
+      index_pass().scatter(P, n_in, segments_.data(), segments_.size(), fill_.data(), xyz, idx_.data());
     }
     // Pass 4: the tight box of every run and of every aligned group of kGroup points in it. On a
     // surface a run's box is much thinner than its cell, so a query skips, or takes whole without
@@ -191,31 +190,10 @@ class VoxelHashIndex final : public SpatialIndex {
     if (box_.size() < runs) box_.resize(runs);
     for (int k = 0; k < 3; ++k) glo_[k].resize(groups), ghi_[k].resize(groups);
     {
-      const float* X = x_.data();
-      const float* Y = y_.data();
-      const float* Z = z_.data();
-      const std::uint32_t* begin = run_begin_.data();
+      const float* xyz[3] = {x_.data(), y_.data(), z_.data()};
       float* lo[3] = {glo_[0].data(), glo_[1].data(), glo_[2].data()};
       float* hi[3] = {ghi_[0].data(), ghi_[1].data(), ghi_[2].data()};
-      for (std::size_t r = 0; r < runs; ++r) {
-        if (begin[r] == begin[r + 1]) continue;
-        Box bx;
-        std::uint32_t g = group_begin_[r];
-        for (std::uint32_t j0 = begin[r]; j0 < begin[r + 1]; j0 += kGroup, ++g) {
-          Box gb;
-          const std::uint32_t j1 = std::min(begin[r + 1], j0 + kGroup);
-          for (std::uint32_t j = j0; j < j1; ++j) {
-            gb.lo[0] = std::min(gb.lo[0], X[j]), gb.hi[0] = std::max(gb.hi[0], X[j]);
-            gb.lo[1] = std::min(gb.lo[1], Y[j]), gb.hi[1] = std::max(gb.hi[1], Y[j]);
-            gb.lo[2] = std::min(gb.lo[2], Z[j]), gb.hi[2] = std::max(gb.hi[2], Z[j]);
-          }
-          for (int k = 0; k < 3; ++k) {
-            lo[k][g] = gb.lo[k], hi[k][g] = gb.hi[k];
-            bx.lo[k] = std::min(bx.lo[k], gb.lo[k]), bx.hi[k] = std::max(bx.hi[k], gb.hi[k]);
-          }
-        }
-        box_[r] = bx;
-      }
+      index_pass().boxes(xyz, run_begin_.data(), group_begin_.data(), runs, lo, hi, box_.data()->lo);
     }
     st.points = n;
     st.cells = n_cells_;
@@ -267,8 +245,15 @@ class VoxelHashIndex final : public SpatialIndex {
 
  private:
   static constexpr std::uint32_t kNone = 0xFFFFFFFFu;
-  static constexpr long kMaxCoord = (1L << 21) - 1;
+  static constexpr long kMaxCoord = detail::kMaxCellCoord;
 
+  // The first point after a that does not continue a's segment (bit set in cont), or n.
+  static std::size_t segment_end(const std::uint64_t* cont, std::size_t a, std::size_t n) {
+    for (std::size_t b = a + 1; b < n; b = (b / 64 + 1) * 64) {
+      if (const std::uint64_t stop = ~cont[b / 64] >> (b % 64)) return std::min(n, b + static_cast<std::size_t>(__builtin_ctzll(stop)));
+    }
+    return n;
+  }
   static float axis_far(float qc, long i) {
     const float lo = static_cast<float>(i);
     return std::max(std::abs(qc - lo), std::abs(lo + 1.0f - qc));
@@ -278,12 +263,7 @@ class VoxelHashIndex final : public SpatialIndex {
     return qc < lo ? lo - qc : (qc > hi ? qc - hi : 0.0f);
   }
   static std::uint64_t pack(long ix, long iy, long iz) {
-    return (static_cast<std::uint64_t>(ix) << 42) | (static_cast<std::uint64_t>(iy) << 21) | static_cast<std::uint64_t>(iz);
-  }
-  // g >= 0 for indexed points (the origin is their minimum), so truncation is floor.
-  std::uint64_t key_of(const Eigen::Vector3f& p) const {
-    const Eigen::Vector3f g = ((p - origin_) * inv_cell_).cwiseMax(0.0f).cwiseMin(static_cast<float>(kMaxCoord));
-    return pack(static_cast<long>(g.x()), static_cast<long>(g.y()), static_cast<long>(g.z()));
+    return detail::pack_cell(static_cast<std::uint64_t>(ix), static_cast<std::uint64_t>(iy), static_cast<std::uint64_t>(iz));
   }
 
   void reset_table(std::size_t cap) {
@@ -307,7 +287,7 @@ class VoxelHashIndex final : public SpatialIndex {
   }
   std::uint32_t find_or_insert(std::uint64_t key) {
     if (dense_) {
-      std::uint32_t& c = dense_cell_[static_cast<std::size_t>(((static_cast<long>(key >> 42) * ny_) + static_cast<long>(key >> 21 & kMaxCoord)) * nz_ +
+      std::uint32_t& c = dense_cell_[static_cast<std::size_t>(((static_cast<long>(key >> 2 * detail::kKeyBits) * ny_) + static_cast<long>(key >> detail::kKeyBits & kMaxCoord)) * nz_ +
                                                               static_cast<long>(key & kMaxCoord))];
       if (c == kNone) c = static_cast<std::uint32_t>(n_cells_++);
       return c;
@@ -432,14 +412,14 @@ class VoxelHashIndex final : public SpatialIndex {
     if (has_span) sink.candidates(s, &x_[span_b], &y_[span_b], &z_[span_b], &idx_[span_b], span_e - span_b, q, r2);
   }
 
-  // Axis-aligned bounds of one run's points (empty: lo > hi).
+  // Axis-aligned bounds of one run's points, as the boxes pass writes them (lo xyz, hi xyz).
   struct Box {
-    float lo[3] = {std::numeric_limits<float>::max(), std::numeric_limits<float>::max(), std::numeric_limits<float>::max()};
-    float hi[3] = {-std::numeric_limits<float>::max(), -std::numeric_limits<float>::max(), -std::numeric_limits<float>::max()};
+    float lo[3], hi[3];
   };
+  static_assert(sizeof(Box) == 6 * sizeof(float), "the boxes pass writes six floats a run");
   std::vector<Box> box_;  // at least one per run; those of empty runs are stale
   // Points per group: a multiple of the implicit-surface kernel's 16 lanes (see visit_run).
-  static constexpr std::uint32_t kGroup = 16;
+  static constexpr std::uint32_t kGroup = detail::kBoxGroup;
   // A cut run of at most this many groups is handed on whole.
   static constexpr std::uint32_t kWholeGroups = 8;
   // Fewer far groups than this between two near ones are handed on with them.
@@ -464,7 +444,8 @@ class VoxelHashIndex final : public SpatialIndex {
   bool dense_ = false;
   long nx_ = 0, ny_ = 0, nz_ = 0;
   std::vector<std::uint32_t> dense_cell_;
-  std::vector<std::uint32_t> cell_of_, run_begin_, fill_;
+  std::vector<detail::RunSegment> segments_;  // pass 2's segments, in point order
+  std::vector<std::uint32_t> run_begin_, fill_;
   std::vector<float> x_, y_, z_;
   std::vector<std::uint32_t> idx_;
 };
