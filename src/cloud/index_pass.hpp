@@ -63,6 +63,7 @@ struct IndexPassFns {
 };
 
 IndexPassFns index_pass_baseline();
-IndexPassFns index_pass_avx512();  // {nullptr, nullptr, nullptr, nullptr} when not built for this target
+IndexPassFns index_pass_avx2();    // all nullptr when not built for this target
+IndexPassFns index_pass_avx512();  // all nullptr when not built for this target
 
 }  // namespace pcavr::cloud::detail

@@ -187,6 +187,6 @@ IndexPassFns index_pass_avx512() { return {&bounds, &keys, &scatter, &boxes}; }
 }  // namespace pcavr::cloud::detail
 #else
 namespace pcavr::cloud::detail {
-IndexPassFns index_pass_avx512() { return {nullptr, nullptr}; }
+IndexPassFns index_pass_avx512() { return {nullptr, nullptr, nullptr, nullptr}; }
 }  // namespace pcavr::cloud::detail
 #endif

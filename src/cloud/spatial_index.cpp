@@ -62,8 +62,10 @@ inline std::uint64_t hash_key(std::uint64_t k) { return k * 0x9E3779B97F4A7C15ul
 // The per-point passes of the fastest build this CPU runs.
 const detail::IndexPassFns& index_pass() {
   static const detail::IndexPassFns f = [] {
-    const detail::IndexPassFns wide = detail::index_pass_avx512();
-    return wide.keys && cpu_simd_level() >= SimdLevel::kAvx512 ? wide : detail::index_pass_baseline();
+    const SimdLevel level = cpu_simd_level();
+    if (const detail::IndexPassFns w = detail::index_pass_avx512(); w.keys && level >= SimdLevel::kAvx512) return w;
+    if (const detail::IndexPassFns w = detail::index_pass_avx2(); w.keys && level >= SimdLevel::kAvx2) return w;
+    return detail::index_pass_baseline();
   }();
   return f;
 }

@@ -20,9 +20,9 @@ namespace {
 
 std::vector<detail::IndexPassFns> builds() {
   std::vector<detail::IndexPassFns> out;
-  const detail::IndexPassFns wide = detail::index_pass_avx512();
-  for (const auto& [level, fn] : runnable_kernels<detail::KeysFn>(detail::index_pass_baseline().keys, nullptr, wide.keys)) {
-    out.push_back(level == SimdLevel::kAvx512 ? wide : detail::index_pass_baseline());
+  const detail::IndexPassFns base = detail::index_pass_baseline(), avx2 = detail::index_pass_avx2(), avx512 = detail::index_pass_avx512();
+  for (const auto& [level, fn] : runnable_kernels<detail::KeysFn>(base.keys, avx2.keys, avx512.keys)) {
+    out.push_back(level == SimdLevel::kAvx512 ? avx512 : level == SimdLevel::kAvx2 ? avx2 : base);
   }
   return out;
 }
