@@ -195,7 +195,7 @@ class VoxelHashIndex final : public SpatialIndex {
       const float* xyz[3] = {x_.data(), y_.data(), z_.data()};
       float* lo[3] = {glo_[0].data(), glo_[1].data(), glo_[2].data()};
       float* hi[3] = {ghi_[0].data(), ghi_[1].data(), ghi_[2].data()};
-      index_pass().boxes(xyz, run_begin_.data(), group_begin_.data(), runs, lo, hi, box_.data()->lo);
+      index_pass().boxes(xyz, run_begin_.data(), group_begin_.data(), runs, lo, hi, reinterpret_cast<float*>(box_.data()));
     }
     st.points = n;
     st.cells = n_cells_;
