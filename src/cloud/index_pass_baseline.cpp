@@ -37,18 +37,17 @@ void keys_of(const float* p, const std::uint8_t* slot, unsigned slot_limit, std:
              std::uint64_t* key, std::uint64_t* start, std::uint64_t* cont) {
   const float top = static_cast<float>(kMaxCellCoord);
   const float o0 = origin_m[0], o1 = origin_m[1], o2 = origin_m[2];
-  // g >= 0 after the clamp, so truncation is floor. On x86-64 the clamp is SSE's min and max
-  // (GCC makes branches of std::min and std::max here), which also take a NaN to 0, so the key
-  // is computed for every point and then chosen; the same values either way.
-  const auto cell = [&](float v, float o) {
+  // g >= 0 after the clamp, so truncation is floor. The key is computed for every point and then
+  // chosen; on x86-64 the three coordinates go through one SSE register, whose min and max also
+  // take a NaN to 0 (GCC makes branches of std::min and std::max here). The same values either way.
 #if defined(__SSE2__)
-    const __m128 g = _mm_min_ss(_mm_max_ss(_mm_set_ss((v - o) * inv_cell), _mm_setzero_ps()), _mm_set_ss(top));
-    return static_cast<std::uint64_t>(_mm_cvttss_si32(g));
+  const __m128 o = _mm_setr_ps(o0, o1, o2, 0.0f), inv = _mm_set1_ps(inv_cell), top4 = _mm_set1_ps(top);
 #else
+  const auto cell = [&](float v, float o) {
     const float g = (v - o) * inv_cell;
     return g == g ? static_cast<std::uint64_t>(static_cast<std::int32_t>(std::min(std::max(g, 0.0f), top))) : std::uint64_t{0};
-#endif
   };
+#endif
   std::uint64_t prev_key = kNoKey;
   unsigned prev_slot = 0;
   for (std::size_t w0 = 0; w0 < n; w0 += 64) {
@@ -57,8 +56,21 @@ void keys_of(const float* p, const std::uint8_t* slot, unsigned slot_limit, std:
     for (std::size_t j = 0; j < m; ++j) {
       const float* q = p + 3 * (w0 + j);
       const unsigned s = kSlots ? slot[w0 + j] : 0u;
+#if defined(__SSE2__)
+      // x, y, z in one register (the fourth lane, the next point's x, is ignored; the last point
+      // of the call is loaded without reading past it).
+      const __m128 v = w0 + j + 1 < n ? _mm_loadu_ps(q) : _mm_setr_ps(q[0], q[1], q[2], 0.0f);
+      const __m128 g = _mm_min_ps(_mm_max_ps(_mm_mul_ps(_mm_sub_ps(v, o), inv), _mm_setzero_ps()), top4);
+      const __m128i ci = _mm_cvttps_epi32(g);
+      const std::uint64_t c = pack_cell(static_cast<std::uint32_t>(_mm_cvtsi128_si32(ci)),
+                                        static_cast<std::uint32_t>(_mm_cvtsi128_si32(_mm_shuffle_epi32(ci, 0x55))),
+                                        static_cast<std::uint32_t>(_mm_cvtsi128_si32(_mm_shuffle_epi32(ci, 0xAA))));
+      const bool fin = (_mm_movemask_ps(_mm_cmpeq_ps(_mm_sub_ps(v, v), _mm_setzero_ps())) & 7) == 7;
+#else
       const std::uint64_t c = pack_cell(cell(q[0], o0), cell(q[1], o1), cell(q[2], o2));
-      const std::uint64_t k = s < slot_limit && all_finite(q) ? c : kNoKey;
+      const bool fin = all_finite(q);
+#endif
+      const std::uint64_t k = s < slot_limit && fin ? c : kNoKey;
       key[w0 + j] = k;
       // A point not indexed has key kNoKey, which no indexed point has: one that follows it starts.
       const std::uint64_t continues = k != kNoKey && k == prev_key && s == prev_slot;

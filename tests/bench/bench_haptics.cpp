@@ -14,6 +14,9 @@
 // with path tour (the path above), slide, push or corner (see the path functions). These run a
 // fixed number of whole laps (the same ticks for every back-end) after an untimed lead-in, and
 // report tick_median_us, tick_mean_us, tick_p99_us, contact_frac and max_hip_proxy_m.
+//   BM_IndexBuild/<backend>/frame_{wall_3m,wall_9.5m,far_10m}  the build on capture-like frames
+//   BM_IndexKeys/<build>/frame_{wall_3m,far_10m}  the build's bounds and keys passes alone, in each
+//                                                 instruction-set build this CPU runs
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
@@ -27,6 +30,7 @@
 #include <string>
 #include <vector>
 
+#include "cloud/index_pass.hpp"
 #include "core/heap_reuse.hpp"
 #include "haptics/kinect_like_cloud.hpp"
 #include "core/files.hpp"
@@ -99,24 +103,35 @@ void BM_IndexBuild(benchmark::State& state, std::string backend) {
 // reaches 4.4 or 5.0 m). frame_far_10m: the depth model keeps readings to 10 m and the room has
 // no floor in view, so the upper part of the frame sees the wall 9.5 m away (the cloud spans
 // 0.5-10 m; counters farthest_m and bbox_m3).
-void BM_IndexBuildFrame(benchmark::State& state, std::string backend, double wall_y_m, double max_range_m) {
+struct CaptureFrame {
+  testing::KinectLikeCloud k;
+  std::vector<Eigen::Vector3f> p;  // k's points, then NaN for its dropouts
+  std::vector<std::uint8_t> slot;
+};
+CaptureFrame capture_frame(double wall_y_m, double max_range_m) {
   testing::KinectLikeScene scene;
   scene.wall_y_m = wall_y_m;
   scene.max_range_m = max_range_m;
   if (max_range_m > 4.0) scene.floor_z_m = -1e6;
-  const testing::KinectLikeCloud k = testing::kinect_like_cloud(640, 480, 42, scene);
-  std::vector<Eigen::Vector3f> p = k.cloud.p_m;
-  std::vector<std::uint8_t> slot(k.cloud.label.begin(), k.cloud.label.end());
+  CaptureFrame f{testing::kinect_like_cloud(640, 480, 42, scene), {}, {}};
+  f.p = f.k.cloud.p_m;
+  f.slot.assign(f.k.cloud.label.begin(), f.k.cloud.label.end());
   const float nan = std::numeric_limits<float>::quiet_NaN();
-  for (std::size_t i = p.size(); i < k.pixels; ++i) {
-    p.emplace_back(nan, nan, nan);
-    slot.push_back(0);
+  for (std::size_t i = f.p.size(); i < f.k.pixels; ++i) {
+    f.p.emplace_back(nan, nan, nan);
+    f.slot.push_back(0);
   }
+  return f;
+}
+
+void BM_IndexBuildFrame(benchmark::State& state, std::string backend, double wall_y_m, double max_range_m) {
+  const CaptureFrame f = capture_frame(wall_y_m, max_range_m);
+  const testing::KinectLikeCloud& k = f.k;
   const haptics::IndexSettings is = settings_for(backend).index;
   auto index = cloud::make_spatial_index(cloud::parse_backend(backend, "bench"), is.cell_size_m, is.octree_resolution_m);
   cloud::IndexBuildStats st;
   for (auto _ : state) {
-    st = index->build(p, slot);
+    st = index->build(f.p, f.slot);
     benchmark::DoNotOptimize(st);
   }
   float far = 0;
@@ -126,6 +141,31 @@ void BM_IndexBuildFrame(benchmark::State& state, std::string backend, double wal
   state.counters["bbox_m3"] = static_cast<double>((hi - lo).prod());
   state.counters["nan_points"] = static_cast<double>(k.pixels - k.cloud.size());
   state.counters["farthest_m"] = far;
+}
+
+// The index build's first two per-point passes (cloud/index_pass.hpp) in each build this CPU runs,
+// on a capture-like frame: the cloud's bounds, then the cell keys and segment bits in blocks of
+// 512 points, as VoxelHashIndex::build calls them (the scatter and boxes passes are not in it).
+void BM_IndexKeys(benchmark::State& state, cloud::detail::IndexPassFns fn, double wall_y_m, double max_range_m) {
+  const CaptureFrame f = capture_frame(wall_y_m, max_range_m);
+  const float* p = f.p.data()->data();
+  const std::size_t n = f.p.size();
+  constexpr std::size_t kBlock = 512;
+  std::uint64_t key[kBlock], start[kBlock / 64], cont[kBlock / 64];
+  const float inv_cell = static_cast<float>(1.0 / settings_for("pcavr").index.cell_size_m);
+  std::uint64_t segments = 0;
+  for (auto _ : state) {
+    cloud::detail::CloudBounds b;
+    fn.bounds(p, f.slot.data(), cloud::kMaxSlots, n, b);
+    segments = 0;
+    for (std::size_t i = 0; i < n; i += kBlock) {
+      const std::size_t m = std::min(kBlock, n - i);
+      fn.keys(p + 3 * i, f.slot.data() + i, cloud::kMaxSlots, m, b.lo, inv_cell, key, start, cont);
+      for (std::size_t w = 0; w < (m + 63) / 64; ++w) segments += static_cast<std::uint64_t>(__builtin_popcountll(start[w]));
+    }
+    benchmark::DoNotOptimize(segments);
+  }
+  state.counters["segments"] = static_cast<double>(segments);
 }
 
 void BM_HapticTick(benchmark::State& state, std::string backend) {
@@ -410,6 +450,17 @@ void register_all() {
                                    fn, precise)
           ->Arg(16)
           ->Arg(1024);
+  for (const auto& [level, fn] : runnable_kernels<cloud::detail::KeysFn>(cloud::detail::index_pass_baseline().keys,
+                                                                          cloud::detail::index_pass_avx2().keys,
+                                                                          cloud::detail::index_pass_avx512().keys)) {
+    const cloud::detail::IndexPassFns fns = level == SimdLevel::kAvx512 ? cloud::detail::index_pass_avx512()
+                                            : level == SimdLevel::kAvx2  ? cloud::detail::index_pass_avx2()
+                                                                         : cloud::detail::index_pass_baseline();
+    benchmark::RegisterBenchmark(("BM_IndexKeys/" + simd_level_name(level) + "/frame_wall_3m").c_str(), BM_IndexKeys, fns, 3.0, 4.0)
+        ->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("BM_IndexKeys/" + simd_level_name(level) + "/frame_far_10m").c_str(), BM_IndexKeys, fns, 8.9, 10.0)
+        ->Unit(benchmark::kMillisecond);
+  }
   for (const std::string b : {"pcavr", "pcl_kdtree", "pcl_octree"}) {
     // Names come out as BM_IndexBuild/<backend>/<points> (the Arg is appended).
     benchmark::RegisterBenchmark(("BM_IndexBuild/" + b).c_str(), BM_IndexBuild, b)
