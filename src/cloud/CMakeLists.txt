@@ -13,8 +13,8 @@ set_source_files_properties(median_kernel_baseline.cpp PROPERTIES COMPILE_OPTION
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
   set_source_files_properties(median_kernel_avx2.cpp PROPERTIES COMPILE_OPTIONS "-Wno-psabi;-mavx2")
   set_source_files_properties(median_kernel_avx512.cpp PROPERTIES COMPILE_OPTIONS "-Wno-psabi;-mavx512f")
-  # The index build's per-point passes, 16 points a step (the same bits as the baseline; GCC's
-  # warnings on its own intrinsics' undefined registers silenced).
+  # The index build's per-point passes, 8 and 16 points a step (the same bits as the baseline;
+  # GCC's warnings on its own AVX-512 intrinsics' undefined registers silenced).
   set_source_files_properties(index_pass_avx2.cpp PROPERTIES COMPILE_OPTIONS "-Wno-psabi;-mavx2;-ffp-contract=off")
   set_source_files_properties(index_pass_avx512.cpp PROPERTIES COMPILE_OPTIONS "-Wno-psabi;-mavx512f;-ffp-contract=off;$<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized;-Wno-uninitialized>")
 endif()

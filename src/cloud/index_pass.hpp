@@ -55,11 +55,14 @@ inline constexpr std::uint32_t kBoxGroup = 16;
 using BoxesFn = void (*)(const float* const xyz[3], const std::uint32_t* run_begin, const std::uint32_t* group_begin,
                          std::size_t runs, float* const group_lo[3], float* const group_hi[3], float* run_box);
 
+// One build's passes. False when not built for this target, so a build list goes through
+// runnable_kernels() and pick_kernel() (core/simd.hpp) as a single kernel function does.
 struct IndexPassFns {
   BoundsFn bounds;
   KeysFn keys;
   ScatterFn scatter;
   BoxesFn boxes;
+  explicit operator bool() const { return keys != nullptr; }
 };
 
 IndexPassFns index_pass_baseline();

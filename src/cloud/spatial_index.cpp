@@ -6,7 +6,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 
 #include "cloud/index_pass.hpp"
 #include "core/error.hpp"
@@ -61,12 +60,8 @@ inline std::uint64_t hash_key(std::uint64_t k) { return k * 0x9E3779B97F4A7C15ul
 
 // The per-point passes of the fastest build this CPU runs.
 const detail::IndexPassFns& index_pass() {
-  static const detail::IndexPassFns f = [] {
-    const SimdLevel level = cpu_simd_level();
-    if (const detail::IndexPassFns w = detail::index_pass_avx512(); w.keys && level >= SimdLevel::kAvx512) return w;
-    if (const detail::IndexPassFns w = detail::index_pass_avx2(); w.keys && level >= SimdLevel::kAvx2) return w;
-    return detail::index_pass_baseline();
-  }();
+  static const detail::IndexPassFns f =
+      pick_kernel(detail::index_pass_baseline(), detail::index_pass_avx2(), detail::index_pass_avx512());
   return f;
 }
 static_assert(sizeof(Eigen::Vector3f) == 3 * sizeof(float), "points are handed to the passes as packed floats");

@@ -450,12 +450,8 @@ void register_all() {
                                    fn, precise)
           ->Arg(16)
           ->Arg(1024);
-  for (const auto& [level, fn] : runnable_kernels<cloud::detail::KeysFn>(cloud::detail::index_pass_baseline().keys,
-                                                                          cloud::detail::index_pass_avx2().keys,
-                                                                          cloud::detail::index_pass_avx512().keys)) {
-    const cloud::detail::IndexPassFns fns = level == SimdLevel::kAvx512 ? cloud::detail::index_pass_avx512()
-                                            : level == SimdLevel::kAvx2  ? cloud::detail::index_pass_avx2()
-                                                                         : cloud::detail::index_pass_baseline();
+  for (const auto& [level, fns] :
+       runnable_kernels(cloud::detail::index_pass_baseline(), cloud::detail::index_pass_avx2(), cloud::detail::index_pass_avx512())) {
     benchmark::RegisterBenchmark(("BM_IndexKeys/" + simd_level_name(level) + "/frame_wall_3m").c_str(), BM_IndexKeys, fns, 3.0, 4.0)
         ->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark(("BM_IndexKeys/" + simd_level_name(level) + "/frame_far_10m").c_str(), BM_IndexKeys, fns, 8.9, 10.0)

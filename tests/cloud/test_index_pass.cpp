@@ -20,10 +20,8 @@ namespace {
 
 std::vector<detail::IndexPassFns> builds() {
   std::vector<detail::IndexPassFns> out;
-  const detail::IndexPassFns base = detail::index_pass_baseline(), avx2 = detail::index_pass_avx2(), avx512 = detail::index_pass_avx512();
-  for (const auto& [level, fn] : runnable_kernels<detail::KeysFn>(base.keys, avx2.keys, avx512.keys)) {
-    out.push_back(level == SimdLevel::kAvx512 ? avx512 : level == SimdLevel::kAvx2 ? avx2 : base);
-  }
+  for (const auto& [level, fn] : runnable_kernels(detail::index_pass_baseline(), detail::index_pass_avx2(), detail::index_pass_avx512()))
+    out.push_back(fn);
   return out;
 }
 
