@@ -2,8 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <mutex>
 #include <optional>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "core/json.hpp"
 #include "core/rounding.hpp"
@@ -38,7 +42,39 @@ void clear_frames(CameraData& d) {
   d = std::move(fresh);
 }
 
+// depth_to_mm of one reading: the lanes' arithmetic, and the row's rest.
+std::uint16_t depth_mm_one(float z) {
+  const bool reading = z > 0.0f && z <= std::numeric_limits<float>::max();
+  const double x = reading ? std::min(static_cast<double>(z) * 1000.0, 65535.0) : 0.0;
+  const int t = static_cast<int>(x);  // toward zero; x - t is exact
+  return static_cast<std::uint16_t>(t + (x - t >= 0.5 ? 1 : 0));  // halves away from zero, as lround
+}
+
 }  // namespace
+
+void depth_to_mm(const float* z_m, std::size_t n, std::uint16_t* mm) {
+  std::size_t i = 0;
+#if defined(__SSE2__)
+  const __m128 zero = _mm_setzero_ps(), fmax = _mm_set1_ps(std::numeric_limits<float>::max());
+  const __m128d k = _mm_set1_pd(1000.0), cap = _mm_set1_pd(65535.0), half = _mm_set1_pd(0.5);
+  const auto rounded = [&](__m128 z2) {  // lanes 0, 1 of z2 -> two int32 in lanes 0, 1
+    const __m128d x = _mm_min_pd(_mm_mul_pd(_mm_cvtps_pd(z2), k), cap);
+    const __m128i t = _mm_cvttpd_epi32(x);
+    const __m128d up = _mm_cmpge_pd(_mm_sub_pd(x, _mm_cvtepi32_pd(t)), half);
+    return _mm_sub_epi32(t, _mm_shuffle_epi32(_mm_castpd_si128(up), _MM_SHUFFLE(3, 3, 2, 0)));  // -(-1) = +1
+  };
+  const __m128i bias = _mm_set1_epi32(32768);
+  for (; i + 4 <= n; i += 4) {
+    const __m128 z = _mm_loadu_ps(z_m + i);
+    const __m128 zs = _mm_and_ps(z, _mm_and_ps(_mm_cmpgt_ps(z, zero), _mm_cmple_ps(z, fmax)));  // NaN, inf, <= 0: 0
+    const __m128i v = _mm_unpacklo_epi64(rounded(zs), rounded(_mm_movehl_ps(zs, zs)));
+    // 0..65535 to uint16 with SSE2's signed pack: shifted down by 32768 and back.
+    const __m128i p = _mm_xor_si128(_mm_packs_epi32(_mm_sub_epi32(v, bias), _mm_sub_epi32(v, bias)), _mm_set1_epi16(-32768));
+    _mm_storel_epi64(reinterpret_cast<__m128i*>(mm + i), p);
+  }
+#endif
+  for (; i < n; ++i) mm[i] = depth_mm_one(z_m[i]);
+}
 
 void recycle_camera_data(CameraData&& d) {
   clear_frames(d);
@@ -104,11 +140,7 @@ void CameraRecorder::before_tick(const sim::World& world, long tick, double dt_s
   };
   d_.rgb.insert(d_.rgb.end(), r.clean.rgb.rgb.begin(), r.clean.rgb.rgb.end());
   std::uint16_t* depth = grow(d_.depth_mm);
-  const float* zf = r.filled_depth.z_m.data();
-  for (std::size_t i = 0; i < N; ++i) {
-    const double z = zf[i];
-    depth[i] = z > 0 && std::isfinite(z) ? static_cast<std::uint16_t>(std::min(65535L, lround_half_away(z * 1000.0))) : 0;
-  }
+  depth_to_mm(r.filled_depth.z_m.data(), N, depth);
   if (d_.true_labels) {
     std::int16_t* labels = grow(d_.labels);
     const std::int32_t* id = r.body_id.id.data();

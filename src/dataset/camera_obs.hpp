@@ -45,6 +45,11 @@ struct CameraData {
   std::string body_names_json;             // ["world", "table", ...] indexed by body id
 };
 
+// Metric depth in whole millimetres, as the episode stores it: lround(z * 1000) capped at 65535,
+// 0 where there is no reading (z <= 0, NaN, infinite). Four pixels at a time in SSE2 lanes with
+// the same double arithmetic (the compiler kept the plain loop scalar: about 0.5 ms a frame).
+void depth_to_mm(const float* z_m, std::size_t n, std::uint16_t* mm);
+
 // A worker process writes episode after episode: each episode's frame arrays (hundreds of MB,
 // so mmap'ed by malloc) are handed back once written and the next episode's recorder takes them
 // over, capacity kept. Freed and allocated anew, every page of them was faulted in again: a

@@ -1,6 +1,8 @@
 #include "sensor/renderer.hpp"
 
+#define GL_GLEXT_PROTOTYPES
 #include <GL/osmesa.h>
+#include <GL/glext.h>
 
 #include <algorithm>
 #include <atomic>
@@ -23,6 +25,7 @@ namespace pcavr::sensor {
 
 namespace {
 std::atomic<bool> planes_last{true};
+std::atomic<bool> rgba_read{true};
 
 // llvmpipe rasterises on the thread that draws unless LP_NUM_THREADS says otherwise (read once,
 // when the process's first context is made). Its own rasteriser threads cost about 2 CPU-ms of
@@ -42,7 +45,7 @@ struct OffscreenRenderer::Gl {
   mjrContext con;
   mjvCamera cam;
   mjvOption opt;
-  std::vector<unsigned char> rgb_up;  // bottom-up rows from mjr_readPixels
+  std::vector<unsigned char> rgba_up;  // bottom-up rows, as glReadPixels gives them
   std::vector<float> depth_up;
 };
 
@@ -81,7 +84,7 @@ OffscreenRenderer::OffscreenRenderer(const mjModel* m, const std::string& camera
   gl_->scn.flags[mjRND_SHADOW] = 0;
   gl_->scn.flags[mjRND_REFLECTION] = 0;
   gl_->scn.flags[mjRND_SKYBOX] = 0;
-  gl_->rgb_up.resize(static_cast<std::size_t>(width) * height * 3);
+  gl_->rgba_up.resize(static_cast<std::size_t>(width) * height * 4);
   gl_->depth_up.resize(static_cast<std::size_t>(width) * height);
 
   znear_m_ = m->vis.map.znear * m->stat.extent;
@@ -111,6 +114,39 @@ void OffscreenRenderer::make_current() {
     throw RuntimeError("OSMesaMakeCurrent failed");
 }
 
+// The colour buffer as RGBA, its own layout: read as RGB (mjr_readPixels), Mesa repacked every
+// pixel through a slow generic path (about 0.3 ms of a 640 x 480 render). The read framebuffer
+// is MuJoCo's offscreen buffer as mjr_readPixels binds it; a multisampled one is resolved by
+// mjr_readPixels first, so it is read through MuJoCo (as it is with set_colour_read_as_rgba(false)).
+void OffscreenRenderer::read_rgba() {
+  const mjrRect vp{0, 0, width_, height_};
+  if (gl_->con.offSamples > 0 || !rgba_read) {
+    std::vector<unsigned char> rgb(static_cast<std::size_t>(width_) * height_ * 3);
+    mjr_readPixels(rgb.data(), nullptr, vp, &gl_->con);
+    for (std::size_t i = 0, n = rgb.size() / 3; i < n; ++i) {
+      std::copy_n(rgb.data() + 3 * i, 3, gl_->rgba_up.data() + 4 * i);
+      gl_->rgba_up[4 * i + 3] = 255;
+    }
+    return;
+  }
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, gl_->con.offFBO);
+  glReadBuffer(GL_COLOR_ATTACHMENT0);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, gl_->rgba_up.data());
+}
+
+void rgba_rows_to_rgb(const unsigned char* rgba_bottom_up, int width, int height, std::uint8_t* rgb) {
+  for (int v = 0; v < height; ++v) {
+    const unsigned char* src = rgba_bottom_up + static_cast<std::size_t>(height - 1 - v) * width * 4;
+    std::uint8_t* dst = rgb + static_cast<std::size_t>(v) * width * 3;
+    for (int u = 0; u < width; ++u) {
+      dst[3 * u] = src[4 * u];
+      dst[3 * u + 1] = src[4 * u + 1];
+      dst[3 * u + 2] = src[4 * u + 2];
+    }
+  }
+}
+
 void OffscreenRenderer::update_scene(const mjModel* m, mjData* d) {
   make_current();
   mjv_updateScene(m, d, &gl_->opt, nullptr, &gl_->cam, mjCAT_ALL, &gl_->scn);
@@ -118,6 +154,8 @@ void OffscreenRenderer::update_scene(const mjModel* m, mjData* d) {
 }
 
 void set_planes_drawn_last(bool on) { planes_last = on; }
+
+void set_colour_read_as_rgba(bool on) { rgba_read = on; }
 
 void draw_planes_last(mjvScene& scn) {
   const auto opaque_plane = [](const mjvGeom& g) { return g.type == mjGEOM_PLANE && g.rgba[3] >= 1.0f; };
@@ -130,14 +168,13 @@ void OffscreenRenderer::render(const mjModel* m, mjData* d, RenderedFrame& out) 
   update_scene(m, d);
   const mjrRect vp{0, 0, width_, height_};
   mjr_render(vp, &gl_->scn, &gl_->con);
-  mjr_readPixels(gl_->rgb_up.data(), gl_->depth_up.data(), vp, &gl_->con);
+  mjr_readPixels(nullptr, gl_->depth_up.data(), vp, &gl_->con);
+  read_rgba();
 
   out.rgb.width = width_;
   out.rgb.height = height_;
-  out.rgb.rgb.resize(gl_->rgb_up.size());
-  const std::size_t row3 = static_cast<std::size_t>(width_) * 3;
-  for (int v = 0; v < height_; ++v)  // mjr_readPixels rows are bottom-up
-    std::copy_n(gl_->rgb_up.data() + (height_ - 1 - v) * row3, row3, out.rgb.rgb.data() + v * row3);
+  out.rgb.rgb.resize(static_cast<std::size_t>(width_) * height_ * 3);
+  rgba_rows_to_rgb(gl_->rgba_up.data(), width_, height_, out.rgb.rgb.data());
   depth_buffer_to_metric(gl_->depth_up.data(), width_, height_, znear_m_, zfar_m_, out.depth);
 }
 
@@ -163,7 +200,7 @@ void OffscreenRenderer::render_segmentation(const mjModel* m, mjData* d, cloud::
   update_scene(m, d);
   const mjrRect vp{0, 0, width_, height_};
   mjr_render(vp, &gl_->scn, &gl_->con);
-  mjr_readPixels(gl_->rgb_up.data(), nullptr, vp, &gl_->con);
+  read_rgba();
   gl_->scn.flags[mjRND_SEGMENT] = 0;
   gl_->scn.flags[mjRND_IDCOLOR] = 0;
 
@@ -178,9 +215,9 @@ void OffscreenRenderer::render_segmentation(const mjModel* m, mjData* d, cloud::
   geom_id.height = height_;
   geom_id.id.resize(static_cast<std::size_t>(width_) * height_);
   for (int v = 0; v < height_; ++v) {
-    const unsigned char* src = gl_->rgb_up.data() + static_cast<std::size_t>(height_ - 1 - v) * width_ * 3;
+    const unsigned char* src = gl_->rgba_up.data() + static_cast<std::size_t>(height_ - 1 - v) * width_ * 4;
     for (int u = 0; u < width_; ++u) {
-      const int code = src[3 * u] | (src[3 * u + 1] << 8) | (src[3 * u + 2] << 16);
+      const int code = src[4 * u] | (src[4 * u + 1] << 8) | (src[4 * u + 2] << 16);
       geom_id.id[static_cast<std::size_t>(v) * width_ + u] =
           code < static_cast<int>(seg_to_geom.size()) ? seg_to_geom[code] : -1;
     }

@@ -2,6 +2,7 @@
 // Headless offscreen renderer of one MuJoCo camera: RGB, metric depth and per-pixel geom ids,
 // through an OSMesa context owned by the renderer (no display, no window). One renderer per
 // thread; the GL context is made current on construction and on every render call.
+#include <cstdint>
 #include <memory>
 #include <string>
 
@@ -41,6 +42,7 @@ class OffscreenRenderer {
 
  private:
   void update_scene(const mjModel* m, mjData* d);
+  void read_rgba();  // the rendered colour buffer into the bottom-up RGBA rows
   void make_current();
 
   struct Gl;
@@ -61,11 +63,19 @@ void draw_planes_last(mjvScene& scn);
 // Off: the renderers draw in mjv_updateScene's order (for A/B runs and the tests).
 void set_planes_drawn_last(bool on);
 
+// The colour buffer is read as RGBA, its own layout, and repacked here: Mesa's RGB read repacked
+// every pixel through a generic path (about 0.2 ms a render). Off: read as RGB by mjr_readPixels
+// (for A/B runs and the tests: the same bytes, tests/sensor/test_renderer.cpp).
+void set_colour_read_as_rgba(bool on);
+
 // Depth buffer (bottom-up rows, values in [0, 1]) to metric z along the optical axis (top row
 // first): z = n / (1 - d (1 - n/f)) with n = znear x extent, f = zfar x extent; d = 1 (far plane,
 // nothing hit) gives 0 = no reading.
 void depth_buffer_to_metric(const float* bottom_up, int width, int height, double znear_m, double zfar_m,
                             cloud::DepthImage& out);
+
+// Bottom-up RGBA rows (glReadPixels) to top-down RGB rows.
+void rgba_rows_to_rgb(const unsigned char* rgba_bottom_up, int width, int height, std::uint8_t* rgb);
 
 // The camera's true pose in the base (MuJoCo world) frame as the optical frame: x right, y down,
 // z forward (MuJoCo's camera frame looks along -z with y up: R_optical = R_mj diag(1, -1, -1)).

@@ -11,6 +11,8 @@
 #include <fstream>
 #include <filesystem>
 #include <random>
+#include <set>
+#include <vector>
 
 #include "cloud/marker_registration.hpp"
 #include "core/error.hpp"
@@ -203,6 +205,48 @@ TEST(Renderer, PlanesDrawnLastGiveTheSameBytesAsTheScenesOrder) {
     const int floor = mj_name2id(world.model(), mjOBJ_GEOM, "floor");
     EXPECT_GT(std::count(ids_last.id.begin(), ids_last.id.end(), floor), 10000) << "the floor is in view";
   }
+}
+
+// The colour read as RGBA and repacked: the RGB and the geom ids MuJoCo's own RGB read gives, at
+// arm postures across the joint ranges.
+TEST(Renderer, RgbaReadGivesTheBytesOfMuJoCosRgbRead) {
+  sim::World world = sim::World::load("scenes/workcell.xml");
+  world.reset();
+  OffscreenRenderer r(world.model(), "kinect", 640, 480);
+  std::mt19937_64 g(12);
+  for (int k = 0; k < 4; ++k) {
+    VecX q(sim::kArmDof);
+    for (int i = 0; i < sim::kArmDof; ++i) {
+      const int j = world.arm().joint[i];
+      q[i] = std::uniform_real_distribution<double>(0.6 * world.model()->jnt_range[2 * j], 0.6 * world.model()->jnt_range[2 * j + 1])(g);
+    }
+    world.set_arm_q(q);
+    RenderedFrame mujoco, rgba;
+    cloud::LabelImage ids_mujoco, ids_rgba;
+    set_colour_read_as_rgba(false);
+    r.render(world.model(), world.data(), mujoco);
+    r.render_segmentation(world.model(), world.data(), ids_mujoco);
+    set_colour_read_as_rgba(true);
+    r.render(world.model(), world.data(), rgba);
+    r.render_segmentation(world.model(), world.data(), ids_rgba);
+    ASSERT_EQ(rgba.rgb.rgb.size(), 640u * 480u * 3u);
+    EXPECT_TRUE(rgba.rgb.rgb == mujoco.rgb.rgb) << "posture " << k;
+    EXPECT_TRUE(rgba.depth.z_m == mujoco.depth.z_m) << "posture " << k;
+    EXPECT_TRUE(ids_rgba.id == ids_mujoco.id) << "posture " << k;
+    EXPECT_GT(std::set<std::int32_t>(ids_rgba.id.begin(), ids_rgba.id.end()).size(), 10u) << "many geoms in view";
+  }
+}
+
+TEST(Renderer, RgbaRowsToRgbFlipsTheRowsAndDropsAlpha) {
+  const int W = 3, H = 2;
+  std::vector<unsigned char> rgba(W * H * 4);
+  for (std::size_t i = 0; i < rgba.size(); ++i) rgba[i] = static_cast<unsigned char>(i);
+  std::vector<std::uint8_t> rgb(W * H * 3);
+  rgba_rows_to_rgb(rgba.data(), W, H, rgb.data());
+  for (int v = 0; v < H; ++v)
+    for (int u = 0; u < W; ++u)
+      for (int c = 0; c < 3; ++c)
+        EXPECT_EQ(rgb[(v * W + u) * 3 + c], rgba[((H - 1 - v) * W + u) * 4 + c]) << u << "," << v << "," << c;
 }
 
 TEST(Renderer, MissingCameraIsAnInputError) {
