@@ -117,13 +117,30 @@ void scan_line(const Line& line, int max_hole_px, float edge_jump_m, Candidates&
   }
 }
 
+// scan_line of every column, walked row by row (the image's order: a column read down its
+// pixels missed the cache at every one), each column's last reading carried from row to row.
+// The same runs: a pixel gets its column's proposal after its row's, as before, so the same sums.
+void scan_columns(const DepthImage& d, int max_hole_px, float edge_jump_m, Candidates& c) {
+  const int W = d.width;
+  std::vector<int> last(static_cast<std::size_t>(W), -1);  // per column, the last row with a reading
+  for (int v = 0; v < d.height; ++v) {
+    const float* row = d.z_m.data() + static_cast<std::size_t>(v) * W;
+    for (int u = 0; u < W; ++u) {
+      if (!has_reading(row[u])) continue;
+      const int hole_px = v - last[u] - 1;
+      if (last[u] >= 0 && hole_px > 0 && hole_px <= max_hole_px)
+        add_run({d.z_m.data(), static_cast<std::size_t>(u), W, d.height}, last[u], v, edge_jump_m, c);
+      last[u] = v;
+    }
+  }
+}
+
 void collect_candidates(const DepthImage& d, const HoleFillSettings& s, Candidates& c) {
   c.reset(d.z_m.size());
   const float jump = static_cast<float>(s.edge_jump_m);
   for (int v = 0; v < d.height; ++v)
     scan_line({d.z_m.data(), static_cast<std::size_t>(v) * d.width, 1, d.width}, s.max_hole_px, jump, c);
-  for (int u = 0; u < d.width; ++u)
-    scan_line({d.z_m.data(), static_cast<std::size_t>(u), d.width, d.height}, s.max_hole_px, jump, c);
+  scan_columns(d, s.max_hole_px, jump, c);
 }
 
 // The far-side fill of hole pixel p: the farthest proposal if any line through it crosses an

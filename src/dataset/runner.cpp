@@ -7,7 +7,10 @@
 #include <cerrno>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
+
+#include <opencv2/core/utility.hpp>
 
 #include "core/error.hpp"
 #include "core/files.hpp"
@@ -210,6 +213,10 @@ DatasetRunReport run_dataset(const DatasetSpec& spec, const fs::path& dir, const
   static_assert(std::atomic<long long>::is_always_lock_free);
   const SharedBlock<Shared> sh;  // the workers' counters
   const int workers = std::min<int>(opt.jobs, static_cast<int>(pending.size()));
+  // OpenCV's own threads (the marker detection, colour conversions) hand work off and spin beside
+  // each episode's: about 1 % more CPU in a camera dataset. Its parallelism is the workers'.
+  // The same results; a thread count the user set (OPENCV_FOR_THREADS_NUM) is kept.
+  if (!std::getenv("OPENCV_FOR_THREADS_NUM")) cv::setNumThreads(1);
   if (workers <= 1) {
     for (int i : pending) run_one(spec, dir, i, *sh, static_cast<int>(pending.size()), opt.progress);
   } else {

@@ -8,6 +8,7 @@
 
 #include <memory>
 
+#include "cloud/hole_fill.hpp"
 #include "cloud/marker_registration.hpp"
 #include "cloud/organized_cloud.hpp"
 #include "sensor/kinect_noise.hpp"
@@ -108,6 +109,18 @@ void BM_Median5x5x5(benchmark::State& st) {
   for (auto _ : st) cloud::median_filter_5x5x5(c, f.filt, 0.01, 5, static_cast<int>(st.range(0)));
 }
 
+// The small holes of a noisy frame filled as the pipeline fills them (with the frame's copy).
+void BM_HoleFill(benchmark::State& st) {
+  Fixture& f = fx();
+  const PipelineSettings s = load_pipeline_settings("config/sensor/kinect_v1.yaml");
+  cloud::DepthImage d;
+  std::vector<std::uint8_t> filled;
+  for (auto _ : st) {
+    d = f.noisy;
+    benchmark::DoNotOptimize(cloud::fill_holes(d, s.hole_fill, &filled, nullptr, false).filled_px);
+  }
+}
+
 void BM_RegistrationTransform(benchmark::State& st) {
   Fixture& f = fx();
   for (auto _ : st) {
@@ -157,6 +170,7 @@ BENCHMARK(BM_Noise)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Cloud)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PassThrough)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Median5x5x5)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_HoleFill)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_RegistrationTransform)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_MarkerDetection)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_RenderRgbd)->MeasureProcessCPUTime()->Unit(benchmark::kMillisecond);
