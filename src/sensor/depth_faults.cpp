@@ -35,13 +35,14 @@ std::size_t corrupt_depth(cloud::DepthImage& depth, const FrameFaults& f) {
 }
 
 std::size_t reject_out_of_range(cloud::DepthImage& depth, double min_m, double max_m) {
+  // Branch-free, so that it vectorises: the holes' pattern made the branches mispredict.
+  // |z| <= FLT_MAX is isfinite (NaN fails it); 0 (and -0) are no reading, left as they are.
+  const float lo = static_cast<float>(min_m), hi = static_cast<float>(max_m), big = std::numeric_limits<float>::max();
   std::size_t n = 0;
   for (float& z : depth.z_m) {
-    if (z == 0.0f) continue;
-    if (!(std::isfinite(z) && z >= static_cast<float>(min_m) && z <= static_cast<float>(max_m))) {
-      z = 0.0f;
-      ++n;
-    }
+    const bool reject = z != 0.0f && !(std::abs(z) <= big && z >= lo && z <= hi);
+    n += reject;
+    z = reject ? 0.0f : z;
   }
   return n;
 }

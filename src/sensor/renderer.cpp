@@ -11,6 +11,10 @@
 #include <mutex>
 #include <vector>
 
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
 #include "core/error.hpp"
 #include "sensor/model_textures.hpp"
 
@@ -184,13 +188,26 @@ void depth_buffer_to_metric(const float* bottom_up, int width, int height, doubl
   out.height = height;
   out.z_m.resize(static_cast<std::size_t>(width) * height);
   const double n = znear_m, k = 1.0 - znear_m / zfar_m;
+  const auto metric = [n, k](double d) { return d >= 1.0 ? 0.0f : static_cast<float>(n / (1.0 - d * k)); };
   for (int v = 0; v < height; ++v) {
     const float* src = bottom_up + static_cast<std::size_t>(height - 1 - v) * width;
     float* dst = out.z_m.data() + static_cast<std::size_t>(v) * width;
-    for (int u = 0; u < width; ++u) {
-      const double d = src[u];
-      dst[u] = d >= 1.0 ? 0.0f : static_cast<float>(n / (1.0 - d * k));
+    int u = 0;
+#if defined(__SSE2__)
+    // Four pixels at a time in SSE2's two double lanes, the same operations (the compiler kept
+    // the loop scalar: a division per pixel, about 0.3 ms a frame).
+    const __m128d vn = _mm_set1_pd(n), vk = _mm_set1_pd(k), one = _mm_set1_pd(1.0);
+    const auto two = [&](__m128 d2) {  // lanes 0, 1 of d2
+      const __m128d d = _mm_cvtps_pd(d2);
+      const __m128d z = _mm_div_pd(vn, _mm_sub_pd(one, _mm_mul_pd(d, vk)));
+      return _mm_cvtpd_ps(_mm_andnot_pd(_mm_cmpge_pd(d, one), z));  // d >= 1: 0
+    };
+    for (; u + 4 <= width; u += 4) {
+      const __m128 d = _mm_loadu_ps(src + u);
+      _mm_storeu_ps(dst + u, _mm_movelh_ps(two(d), two(_mm_movehl_ps(d, d))));
     }
+#endif
+    for (; u < width; ++u) dst[u] = metric(src[u]);
   }
 }
 

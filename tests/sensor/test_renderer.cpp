@@ -249,6 +249,32 @@ TEST(Renderer, RgbaRowsToRgbFlipsTheRowsAndDropsAlpha) {
         EXPECT_EQ(rgb[(v * W + u) * 3 + c], rgba[((H - 1 - v) * W + u) * 4 + c]) << u << "," << v << "," << c;
 }
 
+// The depth buffer's conversion against its formula, z = n / (1 - d (1 - n/f)) in double, 0 at the
+// far plane, on every row width up to 9 (the lanes' rest) and the values near 0 and 1.
+TEST(Renderer, DepthBufferToMetricIsTheFormulaOnEveryPixel) {
+  const double n = 0.024, f = 48.0, k = 1.0 - n / f;
+  std::mt19937 g(9);
+  std::uniform_real_distribution<float> u(0.0f, 1.0f);
+  for (int width = 1; width <= 9; ++width) {
+    const int height = 3;
+    std::vector<float> buf(static_cast<std::size_t>(width) * height);
+    for (auto& d : buf) d = u(g);
+    buf[0] = 1.0f;
+    if (buf.size() > 1) buf[1] = 0.0f;
+    if (buf.size() > 2) buf[2] = std::nextafter(1.0f, 0.0f);
+    cloud::DepthImage out;
+    depth_buffer_to_metric(buf.data(), width, height, n, f, out);
+    ASSERT_EQ(out.width, width);
+    ASSERT_EQ(out.z_m.size(), buf.size());
+    for (int v = 0; v < height; ++v)
+      for (int x = 0; x < width; ++x) {
+        const double d = buf[static_cast<std::size_t>(height - 1 - v) * width + x];
+        const float expect = d >= 1.0 ? 0.0f : static_cast<float>(n / (1.0 - d * k));
+        EXPECT_EQ(out.z_m[static_cast<std::size_t>(v) * width + x], expect) << "width " << width << " at " << x << "," << v;
+      }
+  }
+}
+
 TEST(Renderer, MissingCameraIsAnInputError) {
   sim::World w = sim::World::load("scenes/workcell.xml");
   EXPECT_THROW(OffscreenRenderer(w.model(), "no_such_camera", 640, 480), InputError);

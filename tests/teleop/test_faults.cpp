@@ -3,7 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <fstream>
+#include <limits>
+#include <random>
 
 #include "core/error.hpp"
 #include "sensor/depth_faults.hpp"
@@ -110,6 +113,34 @@ TEST(DepthFaults, OutOfRangeAndNonFiniteReadingsBecomeHoles) {
   d.z_m = {0.0f, 1.0f, std::nanf(""), 20.0f, -1.0f, 0.5f};
   EXPECT_EQ(sensor::reject_out_of_range(d, 0.8, 4.0), 4u);
   EXPECT_EQ(d.z_m, (std::vector<float>{0, 1, 0, 0, 0, 0}));
+}
+
+// Against the definition (a reading outside [min, max], or not finite, becomes 0), on the limits,
+// the infinities, signed zeros and random values.
+TEST(DepthFaults, RejectionIsTheRangeAndFinitenessTestOnEveryValue) {
+  const float inf = std::numeric_limits<float>::infinity();
+  cloud::DepthImage d;
+  d.z_m = {0.8f, 4.0f, std::nextafter(0.8f, 0.0f), std::nextafter(4.0f, 5.0f), inf, -inf, -0.0f, 0.0f, std::nanf(""),
+           std::numeric_limits<float>::max(), std::numeric_limits<float>::denorm_min()};
+  std::mt19937 g(5);
+  std::uniform_real_distribution<float> u(-2.0f, 8.0f);
+  for (int i = 0; i < 10000; ++i) d.z_m.push_back(u(g));
+  d.width = static_cast<int>(d.z_m.size());
+  d.height = 1;
+  std::vector<float> expect = d.z_m;
+  std::size_t n = 0;
+  for (float& z : expect)
+    if (z != 0.0f && !(std::isfinite(z) && z >= 0.8f && z <= 4.0f)) {
+      z = 0.0f;
+      ++n;
+    }
+  EXPECT_EQ(sensor::reject_out_of_range(d, 0.8, 4.0), n);
+  ASSERT_EQ(d.z_m.size(), expect.size());
+  for (std::size_t i = 0; i < expect.size(); ++i)
+    EXPECT_EQ(std::memcmp(&d.z_m[i], &expect[i], sizeof(float)), 0) << i << ": " << d.z_m[i] << " vs " << expect[i];
+  EXPECT_EQ(d.z_m[0], 0.8f);
+  EXPECT_EQ(d.z_m[4], 0.0f);
+  EXPECT_TRUE(std::signbit(d.z_m[6]));  // -0 is no reading: left as it is
 }
 
 TEST(DepthFaults, ABurstHitsTheSeededShareOfThePixels) {
