@@ -34,19 +34,28 @@ Segmentation segment_by_hue(const OrganizedCloud& cloud, const HueSegmentationSe
   if (cloud.rgb.size() != N) return out;
   // Per-pixel class (-1: none).
   std::vector<int> cls(N, -1);
-  for (std::size_t i = 0; i < N; ++i) {
-    if (!cloud.is_valid(i)) continue;
+  const auto class_of = [&s](std::uint32_t rgb) {
     double h, sat, val;
-    rgb_to_hsv(cloud.rgb[i], h, sat, val);
-    if (sat < s.min_saturation || val < s.min_value) continue;
+    rgb_to_hsv(rgb, h, sat, val);
+    if (sat < s.min_saturation || val < s.min_value) return -1;
     for (std::size_t k = 0; k < s.classes.size(); ++k) {
       double d = std::abs(h - s.classes[k].hue_deg);
       d = std::min(d, 360.0 - d);
-      if (d <= s.classes[k].tolerance_deg) {
-        cls[i] = static_cast<int>(k);
-        break;
-      }
+      if (d <= s.classes[k].tolerance_deg) return static_cast<int>(k);
     }
+    return -1;
+  };
+  // A rendered frame's neighbouring pixels mostly share their colour (nine in ten on the work
+  // cell's frames): the last colour's class is kept.
+  std::uint32_t last_rgb = 0xFFFFFFFFu;  // no 24-bit colour
+  int last_cls = -1;
+  for (std::size_t i = 0; i < N; ++i) {
+    if (!cloud.is_valid(i)) continue;
+    if (cloud.rgb[i] != last_rgb) {
+      last_rgb = cloud.rgb[i];
+      last_cls = class_of(last_rgb);
+    }
+    cls[i] = last_cls;
   }
   // Connected components (8-neighbourhood, same class, 3-D gap below connect_m).
   const float gap2 = static_cast<float>(s.connect_m * s.connect_m);

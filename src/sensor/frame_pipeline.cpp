@@ -189,9 +189,8 @@ void FramePipeline::process(sim::World& world, Rng& rng, FrameResult& out, const
   t0 = clock::now();
   cloud::LabelImage body_clean;
   if (need_ids) {
-    cloud::LabelImage geom_id;
-    renderer_.render_segmentation(m, d, geom_id);
-    body_clean = geom_to_body(m, geom_id);
+    renderer_.render_segmentation(m, d, body_clean);
+    geom_ids_to_bodies(m, body_clean);
   }
   out.times.segmentation_render = seconds_since(t0);
 

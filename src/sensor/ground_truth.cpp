@@ -34,9 +34,13 @@ Iso3 measured_marker_pose_base(const mjModel* m, const mjData* d, const TouchErr
   return T;
 }
 
+void geom_ids_to_bodies(const mjModel* m, cloud::LabelImage& ids) {
+  for (auto& id : ids.id) id = (id >= 0 && id < m->ngeom) ? m->geom_bodyid[id] : -1;
+}
+
 cloud::LabelImage geom_to_body(const mjModel* m, const cloud::LabelImage& geom_id) {
   cloud::LabelImage out = geom_id;
-  for (auto& id : out.id) id = (id >= 0 && id < m->ngeom) ? m->geom_bodyid[id] : -1;
+  geom_ids_to_bodies(m, out);
   return out;
 }
 

@@ -33,7 +33,8 @@ struct TouchError {
 // is the true one plus a seeded error (zero error with default TouchError).
 Iso3 measured_marker_pose_base(const mjModel* m, const mjData* d, const TouchError& err, Rng& rng);
 
-// Per pixel: MuJoCo body id of the geom seen (-1 background), from geom ids.
+// Per pixel: MuJoCo body id of the geom seen (-1 background), from geom ids; in place, or a copy.
+void geom_ids_to_bodies(const mjModel* m, cloud::LabelImage& ids);
 cloud::LabelImage geom_to_body(const mjModel* m, const cloud::LabelImage& geom_id);
 
 // The arm's collision/visual geoms at the current state of d (kinematics up to date) as
