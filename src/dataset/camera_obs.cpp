@@ -153,9 +153,13 @@ void CameraRecorder::before_tick(const sim::World& world, long tick, double dt_s
     // The depth of each point along the optical axis of the estimated camera pose it was built with.
     std::uint16_t* cloud_depth = grow(d_.cloud_depth_mm);
     std::fill_n(cloud_depth, N, 0);
+    // z of T_cam_base p only, its row in the product's own order ((a + b) + c) + t.
     const Iso3 T_cam_base = r.T_base_cam_est.inverse();
+    const Eigen::RowVector3d Rz = T_cam_base.linear().row(2);
+    const double tz = T_cam_base.translation().z();
     for (std::size_t k = 0; k < r.cloud.size(); ++k) {
-      const double z = (T_cam_base * r.cloud.p_m[k].cast<double>()).z();
+      const Eigen::Vector3f& p = r.cloud.p_m[k];
+      const double z = Rz(0) * static_cast<double>(p.x()) + Rz(1) * static_cast<double>(p.y()) + Rz(2) * static_cast<double>(p.z()) + tz;
       cloud_depth[r.cloud_pixel[k]] = static_cast<std::uint16_t>(std::clamp(lround_half_away(z * 1000.0), 0L, 65535L));
     }
     const std::size_t P = r.cloud.size(), base = d_.cloud_pixel.size();
