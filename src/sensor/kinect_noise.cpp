@@ -311,16 +311,24 @@ NoiseCounts apply_kinect_noise(const cloud::DepthImage& clean, const cloud::Intr
     } else {
       for (std::size_t k = 0; k < kept; ++k) zq[k] = static_cast<float>(zr[k] + axial_sigma_m(s, zr[k]) * gr[k]);
     }
+    // The outputs' pointers and the counts held in locals: through the captured references the
+    // compiler reloaded them at every reading.
+    float* const zout = out.z_m.data();
+    std::int32_t* const from = source_pixel ? source_pixel->data() : nullptr;
+    const float lo = zmin, hi = zmax;
+    std::size_t valid_out = 0, out_of_range = 0;
     for (std::size_t k = 0; k < kept; ++k) {
       const float zo = zq[k];
-      if (!in_range(zo)) {
-        ++c.out_of_range;
+      if (!(std::isfinite(zo) && zo >= lo && zo <= hi)) {  // in_range
+        ++out_of_range;
         continue;
       }
-      out.z_m[at[k]] = zo;
-      if (source_pixel) (*source_pixel)[at[k]] = static_cast<std::int32_t>(src[k]);
-      ++c.valid_out;
+      zout[at[k]] = zo;
+      if (from) from[at[k]] = static_cast<std::int32_t>(src[k]);
+      ++valid_out;
     }
+    c.valid_out += valid_out;
+    c.out_of_range += out_of_range;
   }
   total = c;
   };
