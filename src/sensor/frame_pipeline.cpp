@@ -200,9 +200,16 @@ void FramePipeline::process(sim::World& world, Rng& rng, FrameResult& out, const
   out.body_id.width = W;
   out.body_id.height = H;
   out.body_id.id.assign(N, -1);
+  // Through local pointers, without branches: through `out` the compiler reloaded the ids'
+  // pointer at every pixel.
+  std::int32_t* const ids = out.body_id.id.data();
+  const std::int32_t* const clean_body = body_clean.id.data();
   if (need_ids)
-    for (std::size_t i = 0; i < N; ++i)
-      if (source[i] >= 0) out.body_id.id[i] = body_clean.id[static_cast<std::size_t>(source[i])];
+    for (std::size_t i = 0; i < N; ++i) {
+      const std::int32_t from = source[i];
+      const std::int32_t b = clean_body[from >= 0 ? static_cast<std::size_t>(from) : 0];
+      ids[i] = from >= 0 ? b : -1;
+    }
   out.pixels_corrupted = faults ? corrupt_depth(out.depth, *faults) : 0;
   out.readings_rejected = reject_out_of_range(out.depth, s_.kinect.noise.min_range_m, s_.kinect.noise.max_range_m);
   out.times.noise = seconds_since(t0);
@@ -216,10 +223,13 @@ void FramePipeline::process(sim::World& world, Rng& rng, FrameResult& out, const
   if (!s_.seen_free_view) out.seen_z.clear();
   out.holes = cloud::fill_holes(out.filled_depth, s_.hole_fill, &out.hole_filled, s_.seen_free_view ? &out.seen_z : nullptr,
                                 s_.truth_checks);
-  if (need_ids)
+  if (need_ids) {
+    const std::uint8_t* const filled = out.hole_filled.data();
+    const float *const zf = out.filled_depth.z_m.data(), *const zc = out.clean.depth.z_m.data();
+    const double edge = s_.hole_fill.edge_jump_m;
     for (std::size_t i = 0; i < N; ++i)
-      if (out.hole_filled[i] && std::abs(out.filled_depth.z_m[i] - out.clean.depth.z_m[i]) <= s_.hole_fill.edge_jump_m)
-        out.body_id.id[i] = body_clean.id[i];
+      if (filled[i] && std::abs(zf[i] - zc[i]) <= edge) ids[i] = clean_body[i];
+  }
   out.times.hole_fill = seconds_since(t0);
 
   // Registration, paper 000 eq. (1).
