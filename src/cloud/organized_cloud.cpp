@@ -30,25 +30,32 @@ void depth_to_organized(const DepthImage& depth, const RgbImage* rgb, const Intr
   out.height = H;
   out.p_cam_m.resize(depth.z_m.size());
   out.rgb.assign(rgb ? depth.z_m.size() : 0, 0u);
-  out.valid = 0;
   const float ifx = static_cast<float>(1.0 / K.fx_px), ify = static_cast<float>(1.0 / K.fy_px);
   const float cx = static_cast<float>(K.cx_px), cy = static_cast<float>(K.cy_px);
+  // Through local pointers and a local count: through `out` they were reloaded and the count
+  // stored at every pixel.
+  Eigen::Vector3f* const p = out.p_cam_m.data();
+  std::uint32_t* const packed = rgb ? out.rgb.data() : nullptr;
+  const std::uint8_t* const colour = rgb ? rgb->rgb.data() : nullptr;
+  const float* const zs = depth.z_m.data();
+  std::size_t valid = 0;
   for (int v = 0; v < H; ++v) {
     for (int u = 0; u < W; ++u) {
       const std::size_t i = static_cast<std::size_t>(v) * W + u;
-      const float z = depth.z_m[i];
+      const float z = zs[i];
       if (!(std::isfinite(z) && z > 0)) {
-        out.p_cam_m[i] = kNaN3;
+        p[i] = kNaN3;
         continue;
       }
-      out.p_cam_m[i] = Eigen::Vector3f((u - cx) * ifx * z, (v - cy) * ify * z, z);
-      ++out.valid;
-      if (rgb) {
-        const std::uint8_t* c = rgb->rgb.data() + 3 * i;
-        out.rgb[i] = (std::uint32_t{c[0]} << 16) | (std::uint32_t{c[1]} << 8) | c[2];
+      p[i] = Eigen::Vector3f((u - cx) * ifx * z, (v - cy) * ify * z, z);
+      ++valid;
+      if (packed) {
+        const std::uint8_t* c = colour + 3 * i;
+        packed[i] = (std::uint32_t{c[0]} << 16) | (std::uint32_t{c[1]} << 8) | c[2];
       }
     }
   }
+  out.valid = valid;
   if (out.valid == 0 && warning)
     *warning = "depth image has no valid reading (all pixels zero, NaN or out of range): the cloud is empty";
 }
