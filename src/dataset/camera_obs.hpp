@@ -47,7 +47,7 @@ struct CameraData {
 
 // Metric depth in whole millimetres, as the episode stores it: lround(z * 1000) capped at 65535,
 // 0 where there is no reading (z <= 0, NaN, infinite). Four pixels at a time in SSE2 lanes with
-// the same double arithmetic (the compiler kept the plain loop scalar: about 0.5 ms a frame).
+// the same double arithmetic (the compiler kept the plain loop scalar: 2.4 % of a camera frame).
 void depth_to_mm(const float* z_m, std::size_t n, std::uint16_t* mm);
 
 // A worker process writes episode after episode: each episode's frame arrays (hundreds of MB,
