@@ -204,7 +204,8 @@ NoiseCounts apply_kinect_noise(const cloud::DepthImage& clean, const cloud::Intr
   NoiseCounts c;
   if (source_pixel) source_pixel->assign(clean.z_m.size(), -1);
   const float zmin = static_cast<float>(s.min_range_m), zmax = static_cast<float>(s.max_range_m);
-  auto in_range = [&](float z) { return std::isfinite(z) && z >= zmin && z <= zmax; };
+  // By value: through references the scatter below reloaded the bounds at every reading.
+  auto in_range = [zmin, zmax](float z) { return std::isfinite(z) && z >= zmin && z <= zmax; };
   const std::uint64_t seed = rng();
   if (!s.enabled) {
     for (std::size_t i = 0; i < clean.z_m.size(); ++i) {
@@ -315,11 +316,10 @@ NoiseCounts apply_kinect_noise(const cloud::DepthImage& clean, const cloud::Intr
     // compiler reloaded them at every reading.
     float* const zout = out.z_m.data();
     std::int32_t* const from = source_pixel ? source_pixel->data() : nullptr;
-    const float lo = zmin, hi = zmax;
     std::size_t valid_out = 0, out_of_range = 0;
     for (std::size_t k = 0; k < kept; ++k) {
       const float zo = zq[k];
-      if (!(std::isfinite(zo) && zo >= lo && zo <= hi)) {  // in_range
+      if (!in_range(zo)) {
         ++out_of_range;
         continue;
       }

@@ -176,6 +176,17 @@ TEST(Renderer, ReusedMipLevelsRenderTheSameBytesAsGeneratedOnes) {
   EXPECT_GT(distinct, 10000u);
 }
 
+// An arm posture drawn within 0.6 of each joint's range (the arm over the table, in front of the
+// floor, its links crossing the table's edge).
+void set_random_posture(sim::World& world, std::mt19937_64& g) {
+  VecX q(sim::kArmDof);
+  for (int i = 0; i < sim::kArmDof; ++i) {
+    const int j = world.arm().joint[i];
+    q[i] = std::uniform_real_distribution<double>(0.6 * world.model()->jnt_range[2 * j], 0.6 * world.model()->jnt_range[2 * j + 1])(g);
+  }
+  world.set_arm_q(q);
+}
+
 // The floor drawn after every other geom: RGB, depth and geom ids are the bytes of the scene's
 // own drawing order, at arm postures across the joint ranges (the arm over the table, in front of
 // the floor, its links crossing the table's edge). The randomised worlds: test_world_gen.cpp.
@@ -185,12 +196,7 @@ TEST(Renderer, PlanesDrawnLastGiveTheSameBytesAsTheScenesOrder) {
   OffscreenRenderer r(world.model(), "kinect", 640, 480);
   std::mt19937_64 g(11);
   for (int k = 0; k < 6; ++k) {
-    VecX q(sim::kArmDof);
-    for (int i = 0; i < sim::kArmDof; ++i) {
-      const int j = world.arm().joint[i];
-      q[i] = std::uniform_real_distribution<double>(0.6 * world.model()->jnt_range[2 * j], 0.6 * world.model()->jnt_range[2 * j + 1])(g);
-    }
-    world.set_arm_q(q);
+    set_random_posture(world, g);
     RenderedFrame first, last;
     cloud::LabelImage ids_first, ids_last;
     set_planes_drawn_last(false);
@@ -215,12 +221,7 @@ TEST(Renderer, RgbaReadGivesTheBytesOfMuJoCosRgbRead) {
   OffscreenRenderer r(world.model(), "kinect", 640, 480);
   std::mt19937_64 g(12);
   for (int k = 0; k < 4; ++k) {
-    VecX q(sim::kArmDof);
-    for (int i = 0; i < sim::kArmDof; ++i) {
-      const int j = world.arm().joint[i];
-      q[i] = std::uniform_real_distribution<double>(0.6 * world.model()->jnt_range[2 * j], 0.6 * world.model()->jnt_range[2 * j + 1])(g);
-    }
-    world.set_arm_q(q);
+    set_random_posture(world, g);
     RenderedFrame mujoco, rgba;
     cloud::LabelImage ids_mujoco, ids_rgba;
     set_colour_read_as_rgba(false);
